@@ -1,0 +1,63 @@
+include(GoogleTest)
+
+# tests/<module>/<name>_test.cpp becomes one executable, so that a failing build of one
+# module's tests never hides another's. Which library a test links follows from its folder
+# and, for sim/ and agent/, from the file's prefix (see sim/CMakeLists.txt).
+function(bevsim_library_for_test module name out)
+  set(lib bevsim_${module})
+  if(module STREQUAL "sim")
+    set(lib bevsim_sim_core)
+    foreach(part bev score log loop)
+      if(name MATCHES "^${part}" AND TARGET bevsim_sim_${part})
+        set(lib bevsim_sim_${part})
+      endif()
+    endforeach()
+    if(name MATCHES "^metrics" AND TARGET bevsim_sim_score)
+      set(lib bevsim_sim_score)
+    endif()
+  elseif(module STREQUAL "agent")
+    if(name MATCHES "^(gpt|train|torch)" AND NOT TARGET bevsim_agent_gpt)
+      set(lib "")
+    elseif(NOT name MATCHES "^(gpt|train|torch)" AND TARGET bevsim_agent_plain)
+      set(lib bevsim_agent_plain)
+    endif()
+  elseif(module STREQUAL "tools")
+    set(lib bevsim_agent)
+  endif()
+  set(${out} ${lib} PARENT_SCOPE)
+endfunction()
+
+add_library(bevsim_test_support INTERFACE)
+target_compile_definitions(bevsim_test_support INTERFACE
+  BEVSIM_BINARY="$<TARGET_FILE:bevsim>"
+  BEVSIM_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
+target_link_libraries(bevsim_test_support INTERFACE bevsim_options)
+
+foreach(module planner sim agent tools)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  foreach(src ${test_sources})
+    get_filename_component(name ${src} NAME_WE)
+    bevsim_library_for_test(${module} ${name} lib)
+    if(NOT lib)
+      continue()  # e.g. GPT tests in a build without libtorch
+    endif()
+    set(target test_${module}_${name})
+    add_executable(${target} ${src})
+    target_link_libraries(${target} PRIVATE ${lib} bevsim_test_support GTest::gtest GTest::gmock GTest::gtest_main)
+    if(module STREQUAL "tools")
+      add_dependencies(${target} bevsim)
+    endif()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 TEST_PREFIX "${module}." PROPERTIES TIMEOUT 600)
+  endforeach()
+endforeach()
+
+# Benchmarks: tests/bench/<name>_bench.cpp, one executable each (run by hand, never timed in tests).
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
+foreach(src ${bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  if(name MATCHES "^gpt" AND NOT TARGET bevsim_agent_gpt)
+    continue()
+  endif()
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE bevsim_agent bevsim_sim bevsim_test_support benchmark::benchmark_main)
+endforeach()
