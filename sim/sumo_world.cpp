@@ -38,6 +38,29 @@ namespace {
 std::atomic<bool> world_open{false};
 }  // namespace
 
+RoadMap load_road_map(const std::string& network_path) {
+  if (world_open.exchange(true))
+    throw Error(network_path + ": cannot read the road map while a SumoWorld is open in this process");
+  RoadMap map;
+  try {
+    if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();
+    libsumo::Simulation::start({"sumo", "--net-file", network_path, "--no-step-log", "true", "--no-warnings",
+                                "true", "--duration-log.disable", "true"});
+    std::vector<detail::in_process::ControlledLane> controlled;
+    detail::in_process::read_road_map_from_sumo(map, controlled);
+    libsumo::Simulation::close();
+  } catch (const std::exception& e) {
+    try {
+      if (libsumo::Simulation::isLoaded()) libsumo::Simulation::close();
+    } catch (...) {
+    }
+    world_open = false;
+    throw Error(network_path + ": SUMO cannot read the network: " + e.what());
+  }
+  world_open = false;
+  return map;
+}
+
 struct SumoWorld::Impl {
   Scenario scenario;
   int seed;

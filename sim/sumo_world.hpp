@@ -37,6 +37,10 @@ struct SumoOptions {
   double ego_wait_limit_s = 120; // s of SUMO time to wait for the ego to enter the network
 };
 
+// Reads the static road network of a SUMO .net.xml without a scenario (for datasets and
+// reports that rebuild the map of a log). Not while a SumoWorld is open in this process.
+RoadMap load_road_map(const std::string& network_path);
+
 class SumoWorld {
  public:
   // Starts SUMO on the scenario with `seed` and steps until the ego is in the network; that

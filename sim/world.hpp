@@ -89,6 +89,7 @@ struct Lane {
   std::string edge_id;
   Polyline centreline;     // world frame, in driving direction
   double width = 3.2;      // m
+  double max_speed = 13.89;  // m/s, the lane's speed limit
   Polyline left_boundary;  // world frame, centreline offset by +width/2 to the left
   Polyline right_boundary; // world frame, offset by width/2 to the right
   Polygon polygon;         // left boundary then right boundary reversed

@@ -6,6 +6,7 @@
 #include "sim/loop.hpp"
 #include "tools/command.hpp"
 #include "tools/common.hpp"
+#include "tools/workers.hpp"
 
 namespace bevsim::tools {
 namespace {
@@ -19,6 +20,9 @@ struct RunArgs {
   int decide_every = 1;
   bool gui = false;
   std::string device = "cpu";
+  int jobs = 1;
+  double timeout_s = 600.0;
+  std::string shard;
 };
 
 int run_command(const RunArgs& args) {
@@ -30,34 +34,22 @@ int run_command(const RunArgs& args) {
   options.duration_s = args.duration_s;
   options.decide_every = args.decide_every;
   options.gui = args.gui;
-  std::unique_ptr<Policy> policy = make_policy(args.policy, args.device);
+  options.keep_paths = true;
 
-  std::vector<ScenarioResult> results;
-  nlohmann::json timings = nlohmann::json::array();
-  int failed = 0;
-  for (std::size_t i = 0; i < suite.items.size(); ++i) {
-    const SuiteItem& item = suite.items[i];
-    const auto t0 = std::chrono::steady_clock::now();
-    ScenarioResult r = run_scenario(item.scenario, item.seed, *policy, options);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (r.status != "ok") ++failed;
-    std::printf("[%zu/%zu] %-24s seed=%-4d policy=%-8s %-6s ticks=%-5ld ego=%.1fm  %.2fs%s%s\n", i + 1,
-                suite.items.size(), r.name.c_str(), r.seed, r.policy.c_str(), r.status.c_str(), r.ticks,
-                r.ego_distance_m, wall, r.error.empty() ? "" : "  error: ", r.error.c_str());
-    std::fflush(stdout);
-    timings.push_back({{"name", r.name}, {"seed", r.seed}, {"wall_s", wall}});
-    results.push_back(std::move(r));
-  }
-  const std::string results_path = args.out + "/results.json";
-  write_file_atomic(results_path, dump_json(results_document(suite.name, policy->name(), results)));
-  nlohmann::json run = provenance();
-  run["command"] = "run";
-  run["input"] = suite.file;
-  run["policy"] = args.policy;
-  run["scenarios"] = timings;
-  run["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  write_file_atomic(args.out + "/run.json", dump_json(run));
-  std::printf("wrote %s (%zu scenarios, %d failed)\n", results_path.c_str(), results.size(), failed);
+  if (!args.shard.empty()) suite.items = shard_items(suite.items, args.shard);
+  const std::string policy_name = make_policy(args.policy, args.device)->name();  // fails early on a bad name
+  WorkerOptions workers;
+  workers.jobs = args.jobs;
+  workers.timeout_s = args.timeout_s;
+  workers.in_process = args.gui;
+  const std::vector<ScenarioResult> results = run_items(
+      suite.items,
+      [&](const SuiteItem& item) {
+        std::unique_ptr<Policy> policy = make_policy(args.policy, args.device);
+        return run_scenario(item.scenario, item.seed, *policy, options);
+      },
+      workers);
+  const int failed = write_run_outputs(args.out, suite, policy_name, results, "run", args.policy, wall_start);
   return failed > 0 ? 2 : 0;
 }
 
@@ -73,6 +65,11 @@ const CommandRegistration registration(
       app.add_option("--decide-every", args->decide_every, "ticks between policy decisions")
           ->check(CLI::PositiveNumber)->capture_default_str();
       app.add_option("--device", args->device, "torch device for gpt policies: cpu or cuda")->capture_default_str();
+      app.add_option("-j,--jobs", args->jobs, "worker processes (libsumo runs one simulation per process)")
+          ->check(CLI::PositiveNumber)->capture_default_str();
+      app.add_option("--timeout", args->timeout_s, "per-scenario wall-clock limit, s; a hung scenario fails")
+          ->capture_default_str();
+      app.add_option("--shard", args->shard, "run only the deterministic slice i/n of the suite (e.g. 2/4)");
       app.add_flag("--gui", args->gui, "show the closed-loop pass live in sumo-gui (needs a display)");
       return [args] { return run_command(*args); };
     });

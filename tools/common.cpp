@@ -6,9 +6,12 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <map>
 
 #include "agent/baselines.hpp"
+#include "agent/idm_policy.hpp"
 #include "sim/error.hpp"
+#include "sim/io.hpp"
 
 namespace bevsim::tools {
 
@@ -17,6 +20,7 @@ const char* policy_help() { return "expert (log replay), cv (constant velocity),
 std::unique_ptr<Policy> make_policy(const std::string& spec, const std::string& /*device*/) {
   if (spec == "expert") return std::make_unique<agent::ExpertReplayPolicy>();
   if (spec == "cv") return std::make_unique<agent::ConstantVelocityPolicy>();
+  if (spec == "idm") return std::make_unique<agent::IdmPolicy>();
   throw Error("--policy: unknown policy `" + spec + "`; expected " + policy_help());
 }
 
@@ -61,6 +65,35 @@ nlohmann::json results_document(const std::string& suite, const std::string& pol
   doc["scenarios"] = scenarios;
   doc["summary"] = {{"scenarios", results.size()}, {"failed", failed}};
   return doc;
+}
+
+int write_run_outputs(const std::string& dir, const Suite& suite, const std::string& policy_name,
+                      const std::vector<ScenarioResult>& results, const std::string& command,
+                      const std::string& policy_spec, std::chrono::steady_clock::time_point wall_start) {
+  int failed = 0;
+  std::map<std::string, std::string> file_of;
+  for (const SuiteItem& item : suite.items) file_of[item.scenario.name] = item.scenario.file;
+  for (const ScenarioResult& r : results) {
+    if (r.status != "ok") ++failed;
+    if (r.ego_path.empty()) continue;
+    nlohmann::json trace = {{"name", r.name}, {"seed", r.seed}, {"policy", r.policy},
+                            {"scenario_file", file_of[r.name]},
+                            {"ego_path", r.ego_path}, {"reference_path", r.reference_path},
+                            {"events", to_json(r)["events"]}};
+    write_file_atomic(dir + "/trajectories/" + r.name + "-s" + std::to_string(r.seed) + ".json", trace.dump() + "\n");
+  }
+  const std::string results_path = dir + "/results.json";
+  write_file_atomic(results_path, dump_json(results_document(suite.name, policy_name, results)));
+  nlohmann::json run = provenance();
+  run["command"] = command;
+  run["input"] = suite.file;
+  run["policy"] = policy_spec;
+  run["seeds"] = nlohmann::json::array();
+  for (const SuiteItem& item : suite.items) run["seeds"].push_back(item.seed);
+  run["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  write_file_atomic(dir + "/run.json", dump_json(run));
+  std::printf("wrote %s (%zu scenarios, %d failed)\n", results_path.c_str(), results.size(), failed);
+  return failed;
 }
 
 }  // namespace bevsim::tools

@@ -1,6 +1,7 @@
 // Helpers shared by the subcommands: policy construction, provenance, progress.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -24,5 +25,12 @@ nlohmann::json provenance();
 // results.json: {"suite", "policy", "scenarios": [...], "summary": {...}}, deterministic.
 nlohmann::json results_document(const std::string& suite, const std::string& policy,
                                 const std::vector<ScenarioResult>& results);
+
+// Writes DIR/results.json (deterministic), DIR/run.json (what varies: wall times, host,
+// versions) and DIR/trajectories/<name>-s<seed>.json (executed and reference ego paths and
+// events, for reports). Returns the number of failed scenarios.
+int write_run_outputs(const std::string& dir, const Suite& suite, const std::string& policy_name,
+                      const std::vector<ScenarioResult>& results, const std::string& command,
+                      const std::string& policy_spec, std::chrono::steady_clock::time_point wall_start);
 
 }  // namespace bevsim::tools

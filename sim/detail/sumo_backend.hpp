@@ -52,6 +52,66 @@ struct ControlledLane {
   std::vector<int> link_indices;
 };
 
+// Reads the static network from the running simulation, and the incoming lanes of every
+// traffic light with their signal indices.
+inline void read_road_mapfrom_sumo(RoadMap& map, std::vector<ControlledLane>& controlled_lanes) {
+  std::set<std::string> signalized;
+  std::map<std::string, ControlledLane> controlled;
+  for (const std::string& tls : sumo_api::TrafficLight::getIDList()) {
+    const auto links = sumo_api::TrafficLight::getControlledLinks(tls);
+    for (std::size_t index = 0; index < links.size(); ++index) {
+      for (const libsumo::TraCILink& link : links[index]) {
+        if (link.fromLane.empty() || link.fromLane[0] == ':') continue;  // walking areas
+        ControlledLane& lane = controlled[tls + "|" + link.fromLane];
+        lane.tls_id = tls;
+        lane.lane_id = link.fromLane;
+        lane.link_indices.push_back(static_cast<int>(index));
+        signalized.insert(link.fromLane);
+      }
+    }
+  }
+  for (auto& [key, lane] : controlled) controlled_lanes.push_back(lane);
+
+  for (const std::string& id : sumo_api::Lane::getIDList()) {
+    if (is_walkingarea_lane(id)) continue;
+    const Polyline shape = to_polyline(sumo_api::Lane::getShape(id));
+    if (shape.size() < 2) continue;
+    const double width = sumo_api::Lane::getWidth(id);
+    const std::vector<std::string> allowed = sumo_api::Lane::getAllowed(id);
+    const bool pedestrian_only = allowed.size() == 1 && allowed[0] == "pedestrian";
+    if (is_crossing_lane(id)) {
+      map.crosswalks.push_back({id, shape, width, {}});
+      continue;
+    }
+    Lane lane;
+    lane.id = id;
+    lane.edge_id = sumo_api::Lane::getEdgeID(id);
+    lane.centreline = shape;
+    lane.width = width;
+    lane.max_speed = sumo_api::Lane::getMaxSpeed(id);
+    lane.internal = id[0] == ':';
+    lane.drivable = !pedestrian_only && (allowed.empty() || std::count(allowed.begin(), allowed.end(), "passenger"));
+    for (const libsumo::TraCIConnection& c : sumo_api::Lane::getLinks(id)) {
+      const std::string next = c.approachedInternal.empty() ? c.approachedLane : c.approachedInternal;
+      if (!next.empty()) lane.successors.push_back(next);
+    }
+    if (!lane.internal && lane.drivable && !lane.successors.empty()) {
+      const Vec2 end = shape.back(), before = shape[shape.size() - 2];
+      Vec2 dir = end - before;
+      if (dir.norm() > 1e-9) dir.normalize();
+      const Vec2 left(-dir.y(), dir.x());
+      map.stop_lines.push_back({id, end + 0.5 * width * left, end - 0.5 * width * left, signalized.count(id) > 0});
+    }
+    map.lanes.push_back(std::move(lane));
+  }
+  for (const std::string& id : sumo_api::Junction::getIDList()) {
+    if (id.empty() || id[0] == ':') continue;
+    Polygon poly = to_polyline(sumo_api::Junction::getShape(id));
+    if (poly.size() >= 3) map.junctions.push_back({id, std::move(poly)});
+  }
+  map.finalize();
+}
+
 class Backend final : public SumoBackend {
  public:
   Backend(const Scenario& scenario, int seed, const SumoOptions& options)
@@ -247,62 +307,7 @@ class Backend final : public SumoBackend {
     });
   }
 
-  void read_road_map() {
-    std::set<std::string> signalized;
-    std::map<std::string, ControlledLane> controlled;
-    for (const std::string& tls : sumo_api::TrafficLight::getIDList()) {
-      const auto links = sumo_api::TrafficLight::getControlledLinks(tls);
-      for (std::size_t index = 0; index < links.size(); ++index) {
-        for (const libsumo::TraCILink& link : links[index]) {
-          if (link.fromLane.empty() || link.fromLane[0] == ':') continue;  // walking areas
-          ControlledLane& lane = controlled[tls + "|" + link.fromLane];
-          lane.tls_id = tls;
-          lane.lane_id = link.fromLane;
-          lane.link_indices.push_back(static_cast<int>(index));
-          signalized.insert(link.fromLane);
-        }
-      }
-    }
-    for (auto& [key, lane] : controlled) controlled_.push_back(lane);
-
-    for (const std::string& id : sumo_api::Lane::getIDList()) {
-      if (is_walkingarea_lane(id)) continue;
-      const Polyline shape = to_polyline(sumo_api::Lane::getShape(id));
-      if (shape.size() < 2) continue;
-      const double width = sumo_api::Lane::getWidth(id);
-      const std::vector<std::string> allowed = sumo_api::Lane::getAllowed(id);
-      const bool pedestrian_only = allowed.size() == 1 && allowed[0] == "pedestrian";
-      if (is_crossing_lane(id)) {
-        map_.crosswalks.push_back({id, shape, width, {}});
-        continue;
-      }
-      Lane lane;
-      lane.id = id;
-      lane.edge_id = sumo_api::Lane::getEdgeID(id);
-      lane.centreline = shape;
-      lane.width = width;
-      lane.internal = id[0] == ':';
-      lane.drivable = !pedestrian_only && (allowed.empty() || std::count(allowed.begin(), allowed.end(), "passenger"));
-      for (const libsumo::TraCIConnection& c : sumo_api::Lane::getLinks(id)) {
-        const std::string next = c.approachedInternal.empty() ? c.approachedLane : c.approachedInternal;
-        if (!next.empty()) lane.successors.push_back(next);
-      }
-      if (!lane.internal && lane.drivable && !lane.successors.empty()) {
-        const Vec2 end = shape.back(), before = shape[shape.size() - 2];
-        Vec2 dir = end - before;
-        if (dir.norm() > 1e-9) dir.normalize();
-        const Vec2 left(-dir.y(), dir.x());
-        map_.stop_lines.push_back({id, end + 0.5 * width * left, end - 0.5 * width * left, signalized.count(id) > 0});
-      }
-      map_.lanes.push_back(std::move(lane));
-    }
-    for (const std::string& id : sumo_api::Junction::getIDList()) {
-      if (id.empty() || id[0] == ':') continue;
-      Polygon poly = to_polyline(sumo_api::Junction::getShape(id));
-      if (poly.size() >= 3) map_.junctions.push_back({id, std::move(poly)});
-    }
-    map_.finalize();
-  }
+  void read_road_map() { read_road_map_from_sumo(map_, controlled_); }
 
   void add_ego() {
     const EgoSpec& ego = scenario_.ego;

@@ -1,0 +1,65 @@
+// The `idm` baseline: follows the ego's route centreline (built from the road map) and sets
+// its speed with the Intelligent Driver Model (Treiber, Hennecke & Helbing 2000):
+//
+//   dv/dt = a_max · [1 − (v/v0)^δ − (s*/s)²],   s* = s0 + v·T + v·Δv / (2·sqrt(a_max·b))
+//
+// where s is the gap to the leader along the path and Δv the closing speed. Leaders are actors
+// whose footprint lies on the path ahead, actors predicted (constant velocity) to cross the path
+// within `crossing_horizon_s`, and a stopped virtual leader at the stop line of a red (or an
+// unclearable yellow) signal.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/policy.hpp"
+
+namespace bevsim::agent {
+
+struct IdmParams {
+  double desired_speed_mps = 0.0;  // v0, m/s; 0 = each lane's speed limit
+  double max_accel_mps2 = 1.5;     // a_max, m/s^2
+  double comfort_decel_mps2 = 2.0; // b, m/s^2
+  double time_headway_s = 1.5;     // T, s
+  double min_gap_m = 2.5;          // s0, m (bumper to bumper)
+  double exponent = 4.0;           // δ
+  double max_decel_mps2 = 8.0;     // hard braking limit, m/s^2
+  double lookahead_m = 120.0;      // leaders farther along the path are ignored
+  double path_half_width_m = 1.6;  // an actor's footprint this close to the centreline blocks it
+  double crossing_horizon_s = 3.0; // s of constant-velocity prediction for crossing actors
+
+  void validate() const;  // throws bevsim::Error naming the field
+};
+
+// A path along lane centrelines with cumulative arc length.
+struct RoutePath {
+  Polyline points;
+  std::vector<double> arc;                 // arc[i]: m from points[0]
+  std::vector<std::string> lane_of_point;  // lane id each point belongs to
+  std::vector<std::pair<std::string, double>> lane_ends;  // (lane id, arc at its end)
+  double speed_limit_at(double s) const;
+  std::vector<double> limits;              // per point, m/s
+  Vec2 point_at(double s) const;           // clamped to [0, length]
+  double length() const { return arc.empty() ? 0.0 : arc.back(); }
+  // Arc length and lateral offset (positive left) of p's projection.
+  std::pair<double, double> project(const Vec2& p) const;
+};
+
+// Builds the centreline path of `route` (edge ids) starting from the lane closest to `start`.
+// Lanes that the next edge cannot be reached from are left towards one that can.
+RoutePath build_route_path(const RoadMap& map, const std::vector<std::string>& route, const Pose& start);
+
+class IdmPolicy final : public Policy {
+ public:
+  explicit IdmPolicy(IdmParams params = {});
+  std::string name() const override { return "idm"; }
+  void begin_run(const RoadMap& map) override;
+  Decision decide(const PolicyInput& input) override;
+
+ private:
+  IdmParams params_;
+  RoutePath path_;
+  bool have_path_ = false;
+};
+
+}  // namespace bevsim::agent
