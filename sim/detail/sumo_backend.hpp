@@ -54,7 +54,7 @@ struct ControlledLane {
 
 // Reads the static network from the running simulation, and the incoming lanes of every
 // traffic light with their signal indices.
-inline void read_road_mapfrom_sumo(RoadMap& map, std::vector<ControlledLane>& controlled_lanes) {
+inline void read_road_map_from_sumo(RoadMap& map, std::vector<ControlledLane>& controlled_lanes) {
   std::set<std::string> signalized;
   std::map<std::string, ControlledLane> controlled;
   for (const std::string& tls : sumo_api::TrafficLight::getIDList()) {
