@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/planner.hpp"
 #include "sim/policy.hpp"
 #include "sim/results.hpp"
 #include "sim/scenario.hpp"
@@ -21,12 +22,23 @@
 
 namespace bevsim {
 
+// The ego's dynamic limits in the closed loop: fast enough for the bundled highway (27.8 m/s).
+inline planner::Limits default_limits() {
+  planner::Limits limits;
+  limits.v_max = 35.0;   // m/s
+  limits.a_max = 6.0;    // m/s^2, longitudinal and lateral together
+  limits.steer_max = 0.6;  // rad
+  limits.wheelbase = 2.7;  // m
+  return limits;
+}
+
 struct RunOptions {
   double duration_s = 0.0;     // s; 0 = the scenario's own duration_s
   int decide_every = 1;        // ticks between policy decisions (the ego follows the latest plan)
   std::size_t history_frames = 64;  // frames of history kept for the policy
   bool gui = false;            // show the closed-loop pass in sumo-gui (libtraci)
   bool keep_paths = false;     // fill ScenarioResult::ego_path / reference_path
+  planner::Limits limits = default_limits();  // dynamic limits of the ego's planner
   // Called for every frame of the closed-loop pass (t = 0 included), e.g. to render it.
   std::function<void(const Frame&, const RoadMap&)> on_frame;
 };

@@ -8,8 +8,11 @@
 #include <cstring>
 #include <deque>
 
+#include "planner/planner.hpp"
 #include "sim/error.hpp"
 #include "sim/events.hpp"
+#include "sim/metrics.hpp"
+#include "sim/score.hpp"
 #include "sim/sumo_world.hpp"
 
 namespace bevsim {
@@ -99,7 +102,8 @@ class ClosedLoopPass {
   ClosedLoopPass(const Scenario& scenario, int seed, Policy& policy, const RunOptions& options,
                  const ReferenceRun& reference, ScenarioResult& result)
       : scenario_(scenario), policy_(policy), options_(options), reference_(reference), result_(result),
-        world_(scenario, seed, make_sumo_options(options)) {}
+        world_(scenario, seed, make_sumo_options(options)),
+        scorer_(world_.road_map(), reference_polyline(reference)) {}
 
   void run() {
     policy_.begin_run(world_.road_map());
@@ -111,9 +115,20 @@ class ClosedLoopPass {
     loop_.run();
     result_.ticks = static_cast<long>(frames_seen_) - 1;
     result_.frames_hash = hex(digest_);
+    finish_scoring();
   }
 
  private:
+  static Polyline reference_polyline(const ReferenceRun& reference) {
+    Polyline line;
+    for (const Frame& f : reference.frames) {
+      if (!line.empty() && (f.ego.pose.position() - line.back()).norm() < 1e-6) continue;
+      line.push_back(f.ego.pose.position());
+    }
+    if (line.size() == 1) line.push_back(line.back() + Vec2(1e-3, 0.0));  // a stopped reference
+    return line;
+  }
+
   static SumoOptions make_sumo_options(const RunOptions& options) {
     SumoOptions sumo;
     sumo.ego_mode = EgoMode::external;
@@ -141,6 +156,7 @@ class ClosedLoopPass {
     history_.push_back(frame);
     while (history_.size() > options_.history_frames) history_.pop_front();
     record(frame);
+    loop_.schedule(dt_us_ * k, EventKind::score, [this, k] { score(k, history_.back()); });
     if (k >= last_tick_) return;
     const SimTimeUs t = dt_us_ * k;
     if (k % options_.decide_every == 0) loop_.schedule(t, EventKind::decide, [this, k] { decide(k); });
@@ -174,36 +190,59 @@ class ClosedLoopPass {
     plan_from_decision(k, decision);
   }
 
-  // Until the planner is wired in, a decision's waypoints are followed as a polyline in time.
-  void plan_from_decision(long k, const Decision& decision) {
-    const Pose ego = history_.back().ego.pose;
-    plan_start_tick_ = k;
-    planned_.clear();
-    planned_.push_back(ego);
-    for (const Vec2& w : decision.waypoints_ego) {
-      const Vec2 p = world_from_body(ego, w);
-      const Vec2 d = p - planned_.back().position();
-      const double yaw = d.norm() > 1e-3 ? std::atan2(d.y(), d.x()) : planned_.back().yaw;
-      planned_.push_back({p.x(), p.y(), yaw});
+  // The ego's state at decision tick k: from the plan it is following (so that consecutive plans
+  // join with continuous velocity and acceleration), else from the frame.
+  void ego_state(long k, Eigen::Vector2d& p, Eigen::Vector2d& v, Eigen::Vector2d& a, double& theta) const {
+    const Actor& ego = history_.back().ego;
+    p = ego.pose.position();
+    theta = ego.pose.yaw;
+    if (!trajectory_.empty()) {
+      const double elapsed = static_cast<double>(k - plan_start_tick_) * scenario_.step_length_s;
+      const planner::FlatState state = trajectory_.evaluate(elapsed);
+      v = trajectory_.derivative(1, elapsed);
+      a = trajectory_.derivative(2, elapsed);
+      theta = state.theta;
+      return;
     }
+    v = ego.speed * ego.pose.heading();
+    a = ego.accel * ego.pose.heading();
   }
 
-  // Brakes along the current heading within the comfort deceleration.
-  void plan_braking(long k) {
-    const Actor& ego = history_.back().ego;
-    constexpr double kBrakeDecel = 4.0;  // m/s^2
-    plan_start_tick_ = k;
-    planned_.clear();
-    planned_.push_back(ego.pose);
-    double v = ego.speed, s = 0.0;
-    for (int i = 1; i <= kDecisionSteps; ++i) {
-      const double dt = scenario_.step_length_s;
-      const double v_next = std::max(0.0, v - kBrakeDecel * dt);
-      s += 0.5 * (v + v_next) * dt;
-      v = v_next;
-      const Vec2 p = ego.pose.position() + s * ego.pose.heading();
-      planned_.push_back({p.x(), p.y(), ego.pose.yaw});
+  // Turns the policy's waypoints (ego frame) into a feasible min-jerk trajectory (world frame).
+  void plan_from_decision(long k, const Decision& decision) {
+    const Pose ego = history_.back().ego.pose;
+    planner::PlanRequest request;
+    double theta = 0.0;
+    Eigen::Vector2d a0;
+    ego_state(k, request.p0, request.v0, a0, theta);
+    request.a0 = a0;  // fixed, so that consecutive plans join with continuous acceleration
+    request.theta0 = theta;
+    request.dt_s = kDecisionDt;
+    request.limits = options_.limits;
+    request.waypoints.reserve(decision.waypoints_ego.size());
+    for (const Vec2& w : decision.waypoints_ego) request.waypoints.push_back(world_from_body(ego, w));
+    planner::PlanResult plan = planner_.plan(request);
+    if (!plan.valid()) {
+      ++result_.counters["planner_failures"];
+      result_.events.push_back({"planner_failure", history_.back().t, "", plan.error, ego.x, ego.y});
+      plan_braking(k);
+      return;
     }
+    if (plan.status != planner::PlanStatus::ok) ++result_.counters[std::string("planner_") + to_string(plan.status)];
+    if (plan.status == planner::PlanStatus::infeasible)
+      result_.events.push_back({"planner_fallback", history_.back().t, "", "infeasible: braking", ego.x, ego.y});
+    trajectory_ = std::move(plan.trajectory);
+    plan_start_tick_ = k;
+  }
+
+  // Brakes along the current heading within a_max (after a policy or planner failure).
+  void plan_braking(long k) {
+    Eigen::Vector2d p, v, a;
+    double theta = 0.0;
+    ego_state(k, p, v, a, theta);
+    trajectory_ = planner::braking_trajectory(p, v, options_.limits.a_max, kDecisionHorizon, theta,
+                                              options_.limits.wheelbase);
+    plan_start_tick_ = k;
   }
 
   void apply_ego_control(long k) {
@@ -211,9 +250,35 @@ class ClosedLoopPass {
       if (k < static_cast<long>(reference_.frames.size())) world_.place_ego(reference_.frames[k].ego.pose);
       return;
     }
-    if (planned_.empty()) plan_braking(k - 1);
-    const long index = std::min<long>(k - plan_start_tick_, static_cast<long>(planned_.size()) - 1);
-    world_.place_ego(planned_[static_cast<std::size_t>(index)]);
+    if (trajectory_.empty()) plan_braking(k - 1);
+    const double elapsed = static_cast<double>(k - plan_start_tick_) * scenario_.step_length_s;
+    const planner::FlatState s = trajectory_.evaluate(elapsed);
+    world_.place_ego({s.x, s.y, s.theta});
+  }
+
+  // Scores the frame of tick k against the reference pass.
+  void score(long k, const Frame& frame) {
+    const TickScore tick = scorer_.score(frame);
+    TickRecord record;
+    record.t_s = frame.t;
+    record.executed = frame.ego.pose;
+    record.has_logged = k < static_cast<long>(reference_.frames.size());
+    if (record.has_logged) record.logged = reference_.frames[static_cast<std::size_t>(k)].ego.pose;
+    record.collided = tick.collided;
+    record.offroad_a = tick.offroad_reference;
+    record.offroad_b = tick.offroad_drivable;
+    records_.push_back(record);
+  }
+
+  void finish_scoring() {
+    const ScenarioScore total = scorer_.finish();
+    result_.metrics = valid_metric_values(closed_loop_metrics(records_, total.extras));
+    for (const CollisionEvent& c : total.collisions)
+      result_.events.push_back({"collision", c.t_s, c.actor_id, to_string(c.type), c.ego_pose.x, c.ego_pose.y});
+    for (const RedLightEvent& r : total.red_lights)
+      result_.events.push_back({"red_light", r.t_s, "", r.lane_id, r.position.x(), r.position.y()});
+    std::stable_sort(result_.events.begin(), result_.events.end(),
+                     [](const RunEvent& a, const RunEvent& b) { return a.t < b.t; });
   }
 
   void replay_background(long k) {
@@ -237,10 +302,13 @@ class ClosedLoopPass {
   const ReferenceRun& reference_;
   ScenarioResult& result_;
   SumoWorld world_;
+  Scorer scorer_;
+  planner::Planner planner_;
+  planner::Trajectory trajectory_;
+  std::vector<TickRecord> records_;
   EventLoop loop_;
   std::deque<Frame> history_;
   std::vector<std::string> ego_route_;
-  std::vector<Pose> planned_;
   long plan_start_tick_ = 0;
   long last_tick_ = 0;
   SimTimeUs dt_us_ = 100000;

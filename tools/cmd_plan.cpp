@@ -1,0 +1,161 @@
+// `bevsim plan --in waypoints.json [--out traj.json] [--sample-dt S]`: runs the min-jerk
+// planner on one request and writes the sampled trajectory.
+//
+// Input:  {"initial": {"x", "y", "vx", "vy", optional "ax", "ay", "theta"},
+//          "waypoints": [[x, y], ...], "dt": 0.1, optional "final": {"vx", "vy"},
+//          "limits": {"v_max", "a_max", "steer_max", "wheelbase"}}
+//   waypoint i is the position at t = (i + 1) dt; the initial position is at t = 0.
+// Output: {"status": "ok"|"soft"|"stretched"|"infeasible", "cost", "duration", "soft_weight",
+//          "time_scale", "samples": [{"t", "x", "y", "theta", "v", "a", "phi", "jerk"}, ...]}
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "planner/planner.hpp"
+#include "sim/error.hpp"
+#include "sim/io.hpp"
+#include "tools/command.hpp"
+
+namespace bevsim::tools {
+namespace {
+
+using nlohmann::json;
+
+// Reads the request, naming the file and the JSON field of any problem.
+class RequestReader {
+ public:
+  explicit RequestReader(std::string path) : path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& why) const {
+    throw Error(path_ + ": field '" + field + "': " + why);
+  }
+
+  const json& object(const json& parent, const std::string& key, const std::string& field) const {
+    if (!parent.contains(key)) fail(field, "missing");
+    const json& value = parent.at(key);
+    if (!value.is_object()) fail(field, "must be an object");
+    return value;
+  }
+
+  double number(const json& parent, const std::string& key, const std::string& field) const {
+    if (!parent.is_object() || !parent.contains(key)) fail(field, "missing");
+    return finite(parent.at(key), field);
+  }
+
+  double finite(const json& value, const std::string& field) const {
+    if (!value.is_number()) fail(field, "must be a number");
+    const double x = value.get<double>();
+    if (!std::isfinite(x)) fail(field, "not a finite number");
+    return x;
+  }
+
+  planner::PlanRequest read() const {
+    json doc;
+    try {
+      doc = json::parse(read_file(path_));
+    } catch (const json::parse_error& e) {
+      throw Error(path_ + ": invalid JSON: " + e.what());
+    }
+    if (!doc.is_object()) throw Error(path_ + ": the top level must be a JSON object");
+
+    planner::PlanRequest request;
+    const json& initial = object(doc, "initial", "initial");
+    request.p0 = {number(initial, "x", "initial.x"), number(initial, "y", "initial.y")};
+    request.v0 = {number(initial, "vx", "initial.vx"), number(initial, "vy", "initial.vy")};
+    if (initial.contains("ax") || initial.contains("ay")) {
+      request.a0 =
+          Eigen::Vector2d(number(initial, "ax", "initial.ax"), number(initial, "ay", "initial.ay"));
+    }
+    if (initial.contains("theta")) request.theta0 = number(initial, "theta", "initial.theta");
+
+    if (!doc.contains("waypoints")) fail("waypoints", "missing");
+    const json& waypoints = doc.at("waypoints");
+    if (!waypoints.is_array() || waypoints.empty()) fail("waypoints", "must be a non-empty array");
+    for (size_t i = 0; i < waypoints.size(); ++i) {
+      const std::string field = "waypoints[" + std::to_string(i) + "]";
+      const json& w = waypoints[i];
+      if (!w.is_array() || w.size() != 2) fail(field, "must be an [x, y] array");
+      request.waypoints.emplace_back(finite(w[0], field + "[0]"), finite(w[1], field + "[1]"));
+    }
+
+    request.dt_s = number(doc, "dt", "dt");
+    if (!(request.dt_s > 0.0)) fail("dt", "must be > 0");
+
+    if (doc.contains("final")) {
+      const json& final_state = object(doc, "final", "final");
+      request.v_final = Eigen::Vector2d(number(final_state, "vx", "final.vx"),
+                                        number(final_state, "vy", "final.vy"));
+    }
+
+    const json& limits = object(doc, "limits", "limits");
+    request.limits.v_max = number(limits, "v_max", "limits.v_max");
+    request.limits.a_max = number(limits, "a_max", "limits.a_max");
+    request.limits.steer_max = number(limits, "steer_max", "limits.steer_max");
+    request.limits.wheelbase = number(limits, "wheelbase", "limits.wheelbase");
+
+    // Range checks (> 0, steer_max < pi/2, ...) live in one place, the planner's validate().
+    if (const std::string why = planner::validate(request); !why.empty()) {
+      throw Error(path_ + ": " + why);
+    }
+    return request;
+  }
+
+ private:
+  std::string path_;
+};
+
+int run_plan(const std::string& in_path, const std::string& out_path, double sample_dt) {
+  if (!std::isfinite(sample_dt) || !(sample_dt > 0.0)) {
+    throw Error("--sample-dt: must be a finite number > 0");
+  }
+  const planner::PlanRequest request = RequestReader(in_path).read();
+  const planner::PlanResult result = planner::plan(request);
+  if (!result.valid()) throw Error(in_path + ": " + result.error);
+
+  nlohmann::ordered_json out;
+  out["status"] = planner::to_string(result.status);
+  out["cost"] = result.cost;
+  out["duration"] = result.trajectory.duration();
+  out["soft_weight"] = result.soft_weight;
+  out["time_scale"] = result.time_scale;
+  nlohmann::ordered_json samples = nlohmann::ordered_json::array();
+  for (const planner::FlatState& s : result.trajectory.sample(sample_dt)) {
+    samples.push_back({{"t", s.t},
+                       {"x", s.x},
+                       {"y", s.y},
+                       {"theta", s.theta},
+                       {"v", s.v},
+                       {"a", s.a},
+                       {"phi", s.phi},
+                       {"jerk", s.jerk}});
+  }
+  out["samples"] = std::move(samples);
+  const std::string text = out.dump(2) + "\n";
+  if (out_path.empty()) {
+    std::fputs(text.c_str(), stdout);
+  } else {
+    write_file_atomic(out_path, text);
+  }
+  return 0;
+}
+
+const CommandRegistration reg(
+    "plan", "Plan a min-jerk trajectory through waypoints (JSON in, sampled states out)",
+    [](CLI::App& app) -> std::function<int()> {
+      auto in_path = std::make_shared<std::string>();
+      auto out_path = std::make_shared<std::string>();
+      auto sample_dt = std::make_shared<double>(0.1);
+      app.add_option("--in", *in_path, "request JSON: initial state, waypoints, dt, limits")
+          ->required();
+      app.add_option("--out", *out_path, "where to write the trajectory JSON (default: stdout)");
+      app.add_option("--sample-dt", *sample_dt, "sampling period of the output, s")
+          ->capture_default_str();
+      return [in_path, out_path, sample_dt]() -> int {
+        return run_plan(*in_path, *out_path, *sample_dt);
+      };
+    });
+
+}  // namespace
+}  // namespace bevsim::tools

@@ -1,0 +1,55 @@
+#include "tools/record.hpp"
+
+#include <map>
+
+#include "sim/io.hpp"
+#include "sim/loop.hpp"
+
+namespace bevsim::tools {
+
+RecordStats record_item(LogWriter& writer, const SuiteItem& item, const RecordOptions& options) {
+  const ReferenceRun run = run_reference(item.scenario, item.seed, RunOptions{});
+  RecordStats stats;
+  RunInfo info;
+  info.scenario = item.scenario.name;
+  info.seed = item.seed;
+  info.network_path = item.scenario.network;
+  info.network_hash = file_hash(item.scenario.network);
+  info.dt = item.scenario.step_length_s;
+  // Where each vehicle is first and last seen. SUMO vehicles never come back once they leave, so
+  // [first, last] is one contiguous stay.
+  std::map<std::string, std::pair<std::int64_t, std::int64_t>> stay;
+  writer.begin_run(info);
+  try {
+    for (const Frame& frame : run.frames) {
+      const std::int64_t index = writer.add_frame(frame);
+      auto seen = [&](const Actor& a) {
+        if (a.kind != ActorKind::vehicle) return;
+        auto it = stay.find(a.id);
+        if (it == stay.end()) {
+          stay.emplace(a.id, std::make_pair(index, index));
+        } else {
+          it->second.second = index;
+        }
+      };
+      seen(frame.ego);
+      for (const Actor& a : frame.actors) seen(a);
+      ++stats.frames;
+    }
+    const std::int64_t min_frames = static_cast<std::int64_t>(options.min_scene_s / info.dt + 0.5) + 1;
+    for (const auto& [id, range] : stay) {
+      if (!options.all_egos && id != item.scenario.ego.id) continue;
+      if (range.second - range.first + 1 < min_frames) continue;
+      writer.add_scene({id, range.first, range.second});
+      ++stats.scenes;
+      stats.scene_hours += static_cast<double>(range.second - range.first) * info.dt / 3600.0;
+    }
+    writer.commit_run();
+  } catch (...) {
+    writer.abort_run();
+    throw;
+  }
+  return stats;
+}
+
+}  // namespace bevsim::tools
