@@ -89,7 +89,8 @@ family() {  # family DIR SEED N
       --no-turnarounds true --rand.min-distance 80 --rand.max-distance 220 \
       -o "$dir/$name/$name.net.xml" >/dev/null
     finish_net "$dir/$name/$name.net.xml"
-    trips "$dir/$name/$name.net.xml" "$dir/$name/vehicles.trips.xml" "$k" 0.7 900 veh
+    # --validate drops trips between edges that the random network does not connect.
+    trips "$dir/$name/$name.net.xml" "$dir/$name/vehicles.trips.xml" "$k" 0.7 900 veh --validate
     cat >"$dir/$name/$name.yaml" <<YAML
 name: $name
 network: $name.net.xml
@@ -98,6 +99,7 @@ duration_s: 120
 seed: $k
 ego:
   id: veh10
+sumo_args: [--ignore-route-errors, "true"]
 YAML
     echo "  - $name/$name.yaml" >>"$suite"
   done

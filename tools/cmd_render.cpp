@@ -1,0 +1,103 @@
+// bevsim render: BEV pictures of a scenario's expert run (SUMO drives the ego), as PNG frames
+// and optionally an MP4.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <opencv2/videoio.hpp>
+
+#include "sim/bev.hpp"
+#include "sim/error.hpp"
+#include "sim/loop.hpp"
+#include "sim/scenario.hpp"
+#include "tools/command.hpp"
+
+namespace bevsim::tools {
+namespace {
+
+struct RenderArgs {
+  std::string scenario;
+  std::string out;
+  int every = 1;          // ticks between rendered frames
+  bool video = false;     // also write DIR/<scenario>.mp4
+  int seed = -1;          // -1 = the scenario's own seed
+  double duration_s = 0;  // 0 = the scenario's own duration
+  int scale = 3;          // picture pixels per raster pixel
+};
+
+int render_command(const RenderArgs& args) {
+  namespace fs = std::filesystem;
+  const Scenario scenario = load_scenario(args.scenario);
+  const int seed = args.seed >= 0 ? args.seed : scenario.seed;
+  std::error_code ec;
+  fs::create_directories(args.out, ec);
+  if (ec) throw Error(args.out + ": cannot create the output folder: " + ec.message());
+
+  RunOptions options;
+  options.duration_s = args.duration_s;
+  const double duration_s = args.duration_s > 0 ? args.duration_s : scenario.duration_s;
+  const double fps = 1.0 / (scenario.step_length_s * args.every);
+
+  // The video goes to a temporary name with the same extension (the container is picked from
+  // it) and is renamed into place once complete.
+  const std::string video_path = (fs::path(args.out) / (scenario.name + ".mp4")).string();
+  const std::string video_tmp = (fs::path(args.out) / ("." + scenario.name + ".tmp.mp4")).string();
+  std::unique_ptr<BevRasterizer> rasterizer;
+  cv::VideoWriter writer;
+  long tick = 0, written = 0;
+  Bev bev;
+  auto on_frame = [&](const Frame& frame, const RoadMap& map) {
+    if (!rasterizer) rasterizer = std::make_unique<BevRasterizer>(map);
+    const long k = tick++;
+    if (k % args.every != 0) return;
+    rasterizer->full(frame, frame.ego.pose, bev);
+    const cv::Mat rgb = to_rgb(bev, rasterizer->config(), args.scale);
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06ld.png", k);
+    write_png((fs::path(args.out) / name).string(), rgb);
+    if (args.video) {
+      if (!writer.isOpened()) {
+        writer.open(video_tmp, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, rgb.size());
+        if (!writer.isOpened()) throw Error(video_path + ": cannot open an mp4v video writer");
+      }
+      writer.write(rgb);
+    }
+    ++written;
+    std::fprintf(stderr, "\rrender: %s t=%.1f/%.1f s, %ld frames", scenario.name.c_str(), frame.t,
+                 duration_s, written);
+    std::fflush(stderr);
+  };
+  run_reference(scenario, seed, options, on_frame);
+  std::fprintf(stderr, "\n");
+  if (args.video && writer.isOpened()) {
+    writer.release();
+    fs::rename(video_tmp, video_path, ec);
+    if (ec) throw Error(video_path + ": cannot rename the video into place: " + ec.message());
+  }
+  std::fprintf(stderr, "render: wrote %ld PNG frames%s to %s\n", written,
+               args.video ? (" and " + scenario.name + ".mp4").c_str() : "", args.out.c_str());
+  return written > 0 ? 0 : 2;
+}
+
+const CommandRegistration registration(
+    "render", "Render the BEV of a scenario's expert run as PNG frames (and an MP4 with --video)",
+    [](CLI::App& app) {
+      auto args = std::make_shared<RenderArgs>();
+      app.add_option("scenario", args->scenario, "scenario YAML")
+          ->required()
+          ->check(CLI::ExistingFile);
+      app.add_option("--out,-o", args->out, "output folder")->required();
+      app.add_option("--every", args->every, "render every N-th tick")
+          ->check(CLI::PositiveNumber)
+          ->capture_default_str();
+      app.add_flag("--video", args->video, "also write DIR/<scenario>.mp4 (fourcc mp4v)");
+      app.add_option("--seed", args->seed, "SUMO seed (default: the scenario's)");
+      app.add_option("--duration", args->duration_s,
+                     "s of scenario clock (default: the scenario's)");
+      app.add_option("--scale", args->scale, "picture pixels per raster pixel")
+          ->check(CLI::Range(1, 16))
+          ->capture_default_str();
+      return [args] { return render_command(*args); };
+    });
+
+}  // namespace
+}  // namespace bevsim::tools
