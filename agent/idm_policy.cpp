@@ -176,6 +176,25 @@ RoutePath build_route_path(const RoadMap& map, const std::vector<std::string>& r
   return path;
 }
 
+std::vector<std::string> route_from_positions(const RoadMap& map, const std::vector<Vec2>& positions) {
+  std::vector<std::string> route;
+  for (const Vec2& p : positions) {
+    double best = std::numeric_limits<double>::infinity();
+    const Lane* closest = nullptr;
+    for (const Lane& lane : map.lanes) {
+      if (!lane.drivable || lane.internal) continue;
+      const double d = distance_to_lane(lane, p);
+      if (d < best) {
+        best = d;
+        closest = &lane;
+      }
+    }
+    if (closest && best < 0.5 * closest->width + 1.0 && (route.empty() || route.back() != closest->edge_id))
+      route.push_back(closest->edge_id);
+  }
+  return route;
+}
+
 // ---- the policy ----
 
 IdmPolicy::IdmPolicy(IdmParams params) : params_(params) { params_.validate(); }

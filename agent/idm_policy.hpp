@@ -49,6 +49,10 @@ struct RoutePath {
 // Lanes that the next edge cannot be reached from are left towards one that can.
 RoutePath build_route_path(const RoadMap& map, const std::vector<std::string>& route, const Pose& start);
 
+// The edges a driven path runs along (the closest drivable, non-internal lane of each position,
+// consecutive repeats removed): a navigation route for logs, which carry positions, not routes.
+std::vector<std::string> route_from_positions(const RoadMap& map, const std::vector<Vec2>& positions);
+
 class IdmPolicy final : public Policy {
  public:
   explicit IdmPolicy(IdmParams params = {});

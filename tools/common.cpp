@@ -10,17 +10,32 @@
 
 #include "agent/baselines.hpp"
 #include "agent/idm_policy.hpp"
+#ifdef BEVSIM_HAVE_GPT
+#include "agent/gpt_policy.hpp"
+#endif
 #include "sim/error.hpp"
 #include "sim/io.hpp"
+#include "sim/metrics.hpp"
 
 namespace bevsim::tools {
 
 const char* policy_help() { return "expert (log replay), cv (constant velocity), idm, or gpt:<model.pt>"; }
 
-std::unique_ptr<Policy> make_policy(const std::string& spec, const std::string& /*device*/) {
+std::unique_ptr<Policy> make_policy(const std::string& spec, const std::string& device) {
   if (spec == "expert") return std::make_unique<agent::ExpertReplayPolicy>();
   if (spec == "cv") return std::make_unique<agent::ConstantVelocityPolicy>();
   if (spec == "idm") return std::make_unique<agent::IdmPolicy>();
+  if (spec.rfind("gpt:", 0) == 0) {
+#ifdef BEVSIM_HAVE_GPT
+    agent::GptRuntime runtime;
+    runtime.device = device;
+    runtime.threads = 1;  // one torch thread per worker process
+    return std::make_unique<agent::GptPolicy>(spec.substr(4), runtime);
+#else
+    (void)device;
+    throw Error("--policy: this bevsim was built without libtorch (BEVSIM_WITH_TORCH=OFF)");
+#endif
+  }
   throw Error("--policy: unknown policy `" + spec + "`; expected " + policy_help());
 }
 
@@ -63,7 +78,21 @@ nlohmann::json results_document(const std::string& suite, const std::string& pol
     if (r.status != "ok") ++failed;
   }
   doc["scenarios"] = scenarios;
-  doc["summary"] = {{"scenarios", results.size()}, {"failed", failed}};
+  // Suite means over the scenarios where each metric is valid (CR/OR become shares).
+  std::vector<MetricMap> per_scenario;
+  for (const ScenarioResult& r : results) {
+    if (r.status != "ok") continue;
+    MetricMap m;
+    for (const auto& [k, v] : r.metrics) m[k] = MetricValue::of(v);
+    per_scenario.push_back(std::move(m));
+  }
+  nlohmann::json metrics = nlohmann::json::object(), counts = nlohmann::json::object();
+  for (const auto& [key, summary] : summarize(per_scenario)) {
+    if (!summary.valid) continue;
+    metrics[key] = round_metric(summary.value);
+    counts[key] = summary.count;
+  }
+  doc["summary"] = {{"scenarios", results.size()}, {"failed", failed}, {"metrics", metrics}, {"counts", counts}};
   return doc;
 }
 

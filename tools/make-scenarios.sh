@@ -90,7 +90,8 @@ family() {  # family DIR SEED N
       -o "$dir/$name/$name.net.xml" >/dev/null
     finish_net "$dir/$name/$name.net.xml"
     # --validate drops trips between edges that the random network does not connect.
-    trips "$dir/$name/$name.net.xml" "$dir/$name/vehicles.trips.xml" "$k" 0.7 900 veh --validate
+    trips "$dir/$name/$name.net.xml" "$dir/$name/vehicles.trips.xml" "$k" 0.7 900 veh --validate \
+      -r "$dir/$name/vehicles.trips.rou.xml"
     cat >"$dir/$name/$name.yaml" <<YAML
 name: $name
 network: $name.net.xml

@@ -5,22 +5,29 @@
 #include <cstdlib>
 #include <memory>
 
+#include <deque>
+
+#include "agent/idm_policy.hpp"
+#include "planner/planner.hpp"
+#include "sim/loop.hpp"
 #include "sim/scenario.hpp"
+#include "sim/score.hpp"
 #include "sim/sumo_world.hpp"
 
 namespace bevsim {
 namespace {
 
 // The grid scenario warmed up until ~50 vehicles are in the network.
-std::unique_ptr<SumoWorld> warm_grid() {
+std::unique_ptr<SumoWorld> warm_grid(EgoMode mode = EgoMode::expert) {
   setenv("SUMO_HOME", "/usr/share/sumo", 0);
   static const Scenario scenario = [] {
     Scenario s = load_scenario(std::string(BEVSIM_SOURCE_DIR) + "/scenarios/grid3/grid3.yaml");
     s.duration_s = 3600;
     return s;
   }();
-  auto world = std::make_unique<SumoWorld>(scenario, 1);
-  return world;
+  SumoOptions options;
+  options.ego_mode = mode;
+  return std::make_unique<SumoWorld>(scenario, 1, options);
 }
 
 void BM_SumoStep(benchmark::State& state) {
@@ -40,6 +47,50 @@ void BM_SumoStep(benchmark::State& state) {
   state.SetLabel(snapshot ? "SUMO step + Frame snapshot" : "SUMO step alone");
 }
 BENCHMARK(BM_SumoStep)->Arg(0)->Arg(1)->Iterations(1500)->Unit(benchmark::kMicrosecond);
+
+// One closed-loop tick with the idm policy, as the runner does it (rasterizer off): snapshot,
+// decide, plan (min-jerk), place the ego, step SUMO, score with Box2D. Compare with
+// BM_SumoStep/0 (DESIGN.md target: <= 1.3x).
+void BM_ClosedLoopTick(benchmark::State& state) {
+  auto world = warm_grid(EgoMode::external);
+  agent::IdmPolicy idm;
+  idm.begin_run(world->road_map());
+  const std::vector<std::string> route = world->ego_route();
+  const agent::RoutePath path = agent::build_route_path(world->road_map(), route, world->frame().ego.pose);
+  Scorer scorer(world->road_map(), path.points);
+  planner::Planner planner;
+  const planner::Limits limits = default_limits();
+  std::deque<Frame> history;
+  long tick = 0;
+  for (auto _ : state) {
+    history.push_back(world->frame());
+    if (history.size() > 8) history.pop_front();
+    const Frame& now = history.back();
+    if (!world->ego_present()) {
+      state.SkipWithError("the ego left the network");
+      break;
+    }
+    PolicyInput input;
+    input.history = &history;
+    input.map = &world->road_map();
+    input.ego_route = &route;
+    input.tick = tick++;
+    const Decision d = idm.decide(input);
+    planner::PlanRequest request;
+    request.p0 = now.ego.pose.position();
+    request.v0 = now.ego.speed * now.ego.pose.heading();
+    request.theta0 = now.ego.pose.yaw;
+    request.limits = limits;
+    for (const Vec2& w : d.waypoints_ego) request.waypoints.push_back(world_from_body(now.ego.pose, w));
+    const planner::PlanResult plan = planner.plan(request);
+    const planner::FlatState next = plan.trajectory.evaluate(0.1);
+    world->place_ego({next.x, next.y, next.theta});
+    world->step();
+    benchmark::DoNotOptimize(scorer.score(now));
+  }
+  state.SetLabel("idm + planner + Box2D scoring + SUMO step + snapshot");
+}
+BENCHMARK(BM_ClosedLoopTick)->Iterations(250)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace bevsim

@@ -1,0 +1,65 @@
+// End to end through the CLI: `bevsim run` on a real scenario under two policies, then
+// `bevsim report` over both, with the road map drawn from SUMO under the trajectories.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "sim/io.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kRoot = BEVSIM_SOURCE_DIR;
+
+int run(const std::string& args, const std::string& log) {
+  const std::string cmd = std::string(BEVSIM_BINARY) + " " + args + " >" + log + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string tmp(const std::string& name) {
+  const fs::path p = fs::path(BEVSIM_TEST_TMP) / "report_cli" / name;
+  fs::remove_all(p);
+  fs::create_directories(p.parent_path());
+  return p.string();
+}
+
+TEST(ReportCli, RunsThenReportsWithTheRoadMap) {
+  const std::string cv = tmp("cv"), expert = tmp("expert"), out = tmp("report");
+  const std::string scenario = kRoot + "/scenarios/intersection/intersection.yaml";
+  ASSERT_EQ(run("run " + scenario + " --policy cv --duration 6 --out " + cv, cv + ".log"), 0) << bevsim::read_file(cv + ".log");
+  ASSERT_EQ(run("run " + scenario + " --policy expert --duration 6 --out " + expert, expert + ".log"), 0)
+      << bevsim::read_file(expert + ".log");
+  ASSERT_EQ(run("report " + cv + "/results.json " + expert + "/results.json --out " + out, out + ".log"), 0)
+      << bevsim::read_file(out + ".log");
+  for (const char* f : {"report.md", "index.html", "summary.csv", "scenarios.csv", "plots/scenario-intersection-s1.png"})
+    EXPECT_TRUE(fs::is_regular_file(out + "/" + f)) << f;
+  const std::string md = bevsim::read_file(out + "/report.md");
+  EXPECT_NE(md.find("| intersection | 1 | cv | ok |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| intersection | 1 | expert | ok |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("map unavailable"), std::string::npos) << md;
+  EXPECT_EQ(bevsim::read_file(out + "/scenarios.csv").rfind("policy,scenario,seed,status", 0), 0u);
+
+  // The map was drawn: a good share of the picture is road (the drivable grey 150 or junction 140).
+  const cv::Mat picture = cv::imread(out + "/plots/scenario-intersection-s1.png");
+  ASSERT_FALSE(picture.empty());
+  int road = 0;
+  for (int y = 0; y < picture.rows; ++y)
+    for (int x = 0; x < picture.cols; ++x) {
+      const cv::Vec3b p = picture.at<cv::Vec3b>(y, x);
+      road += (p == cv::Vec3b(150, 150, 150)) || (p == cv::Vec3b(140, 140, 140));
+    }
+  EXPECT_GT(road, picture.rows * picture.cols / 20) << "road pixels: " << road;
+}
+
+TEST(ReportCli, BadInputExitsTwoNamingTheFile) {
+  const std::string out = tmp("bad");
+  EXPECT_EQ(run("report /nonexistent/results.json --out " + out, out + ".log"), 2);
+  const std::string log = bevsim::read_file(out + ".log");
+  EXPECT_NE(log.find("bevsim: error: /nonexistent/results.json: results file not found"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace

@@ -1,0 +1,223 @@
+// bevsim eval-open: open-loop decision metrics (ADE/FDE/ADR/FDR at 0.5..4 s) of a policy on
+// logged frames. Every policy is evaluated on the same frames: the end frames of the dataset's
+// samples (K frames of history, 4 s of logged future) of the chosen split.
+#include <chrono>
+#include <cstdio>
+#include <map>
+
+#include "agent/baselines.hpp"
+#include "agent/dataset.hpp"
+#include "agent/idm_policy.hpp"
+#include "sim/error.hpp"
+#include "sim/io.hpp"
+#include "sim/metrics.hpp"
+#include "sim/sumo_world.hpp"
+#include "tools/command.hpp"
+#include "tools/common.hpp"
+#ifdef BEVSIM_HAVE_GPT
+#include "agent/gpt.hpp"
+#endif
+
+namespace bevsim::tools {
+namespace {
+
+struct EvalArgs {
+  std::string policy = "cv";
+  std::string data;
+  std::string split = "val";
+  std::string out = "eval";
+  int context = 16;
+  int stride = 10;
+  double val_fraction = 0.1;
+  std::vector<std::string> val_families;
+  long max_samples = 0;
+  std::string device = "cpu";
+};
+
+// Predicts the 40 waypoints at the window's decision frame (index K-1) for one policy.
+class OpenLoopPredictor {
+ public:
+  OpenLoopPredictor(const std::string& spec, const std::string& device) : spec_(spec) {
+    if (spec == "cv" || spec == "idm") return;
+    if (spec.rfind("gpt:", 0) == 0) {
+#ifdef BEVSIM_HAVE_GPT
+      agent::GptRuntime runtime;
+      runtime.device = device;
+      model_ = std::make_unique<agent::GptModel>(agent::GptModel::load(spec.substr(4), runtime));
+      return;
+#else
+      (void)device;
+      throw Error("--policy: this bevsim was built without libtorch (BEVSIM_WITH_TORCH=OFF)");
+#endif
+    }
+    throw Error("--policy: eval-open takes cv, idm or gpt:<model.pt>, not `" + spec + "`");
+  }
+
+  int bev_size(int fallback) const {
+#ifdef BEVSIM_HAVE_GPT
+    if (model_) return model_->config().bev_size;
+#endif
+    return fallback;
+  }
+  int context(int fallback) const {
+#ifdef BEVSIM_HAVE_GPT
+    if (model_) return model_->config().context_steps;
+#endif
+    return fallback;
+  }
+
+  std::vector<Vec2> predict(const std::vector<Frame>& window, int k, const agent::GptSample& sample,
+                            const RoadMap& map) {
+    const std::size_t now = static_cast<std::size_t>(k - 1);
+    if (spec_ == "cv") {
+      agent::ConstantVelocityPolicy cv;
+      return decide(cv, window, now, map, {});
+    }
+    if (spec_ == "idm") {
+      // The navigation route: the edges the logged ego drives along in this window.
+      std::vector<Vec2> driven;
+      for (const Frame& f : window) driven.push_back(f.ego.pose.position());
+      const std::vector<std::string> route = agent::route_from_positions(map, driven);
+      agent::IdmPolicy idm;
+      idm.begin_run(map);
+      return decide(idm, window, now, map, route);
+    }
+#ifdef BEVSIM_HAVE_GPT
+    // The decision at s_K sees BEV_1..K and motions a_1..a_{K-1}; the causal mask keeps a_K out.
+    const agent::GptOutputs out = model_->forward(sample.bev.data(), sample.motion.data(), k);
+    std::vector<Vec2> w;
+    const float* last = out.waypoints.data() + static_cast<std::size_t>(k - 1) * 2 * agent::kGptWaypoints;
+    for (int i = 0; i < agent::kGptWaypoints; ++i) w.emplace_back(last[2 * i], last[2 * i + 1]);
+    return w;
+#else
+    (void)sample;
+    return {};
+#endif
+  }
+
+ private:
+  static std::vector<Vec2> decide(Policy& policy, const std::vector<Frame>& window, std::size_t now,
+                                  const RoadMap& map, const std::vector<std::string>& route) {
+    std::deque<Frame> history(window.begin(), window.begin() + static_cast<long>(now) + 1);
+    PolicyInput input;
+    input.history = &history;
+    input.map = &map;
+    input.ego_route = &route;
+    Decision d = policy.decide(input);
+    check_decision(d);
+    if (!d.valid) throw Error("policy " + policy.name() + " failed: " + d.error);
+    return d.waypoints_ego;
+  }
+
+  std::string spec_;
+#ifdef BEVSIM_HAVE_GPT
+  std::unique_ptr<agent::GptModel> model_;
+#endif
+};
+
+int eval_command(const EvalArgs& args) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (args.split != "val" && args.split != "all" && args.split != "train")
+    throw Error("--split: must be val, train or all, not `" + args.split + "`");
+  OpenLoopPredictor predictor(args.policy, args.device);
+  agent::DatasetConfig config;
+  config.context_steps = predictor.context(args.context);
+  config.bev_size = predictor.bev_size(224);
+  config.stride = args.stride;
+  config.val_fraction = args.val_fraction;
+  config.val_families = args.val_families;
+  std::vector<std::string> logs;
+  for (std::size_t start = 0; start <= args.data.size();) {
+    const std::size_t comma = std::min(args.data.find(',', start), args.data.size());
+    if (comma > start) logs.push_back(args.data.substr(start, comma - start));
+    start = comma + 1;
+  }
+  const agent::Dataset dataset = agent::Dataset::open(logs, config);
+  std::vector<agent::SampleRef> refs;
+  for (agent::Split split : {agent::Split::train, agent::Split::val})
+    if (args.split == "all" || args.split == to_string(split))
+      refs.insert(refs.end(), dataset.samples(split).begin(), dataset.samples(split).end());
+  std::sort(refs.begin(), refs.end(), [](const agent::SampleRef& a, const agent::SampleRef& b) {
+    return a.scene != b.scene ? a.scene < b.scene : a.end < b.end;
+  });
+  if (args.max_samples > 0 && refs.size() > static_cast<std::size_t>(args.max_samples))
+    refs.resize(static_cast<std::size_t>(args.max_samples));
+  if (refs.empty()) throw Error("--data: no samples in split `" + args.split + "`");
+
+  agent::SampleBuilder builder(dataset);
+  std::map<std::size_t, RoadMap> maps;
+  std::vector<MetricMap> per_decision;
+  std::map<std::size_t, std::vector<MetricMap>> per_scene;
+  agent::GptSample sample;
+  for (std::size_t i = 0; i < refs.size(); ++i) {
+    const agent::SampleRef& ref = refs[i];
+    const std::vector<Frame> window = builder.window(ref);
+    builder.build(ref, sample);
+    const agent::DatasetScene& scene = dataset.scenes()[ref.scene];
+    auto it = maps.find(scene.network);
+    if (it == maps.end()) it = maps.emplace(scene.network, load_road_map(dataset.network_paths()[scene.network])).first;
+    OpenLoopInput in;
+    in.predicted = predictor.predict(window, config.context_steps, sample, it->second);
+    in.truth = agent::logged_future_ego(window, static_cast<std::size_t>(config.context_steps - 1));
+    const MetricMap m = open_loop_metrics(in);
+    per_decision.push_back(m);
+    per_scene[ref.scene].push_back(m);
+    if ((i + 1) % 100 == 0 || i + 1 == refs.size())
+      std::fprintf(stderr, "\reval-open: %zu/%zu decisions", i + 1, refs.size());
+  }
+  std::fprintf(stderr, "\n");
+
+  nlohmann::json doc;
+  doc["format"] = "bevsim-results-1";
+  doc["suite"] = "eval-open:" + args.split;
+  doc["policy"] = args.policy.rfind("gpt:", 0) == 0 ? "gpt" : args.policy;
+  nlohmann::json scenarios = nlohmann::json::array();
+  for (const auto& [scene_index, maps_of_scene] : per_scene) {
+    const agent::DatasetScene& scene = dataset.scenes()[scene_index];
+    nlohmann::json metrics = nlohmann::json::object();
+    for (const auto& [k, s] : summarize(maps_of_scene))
+      if (s.valid) metrics[k] = round_metric(s.value);
+    scenarios.push_back({{"name", scene.meta.scenario + ":" + scene.meta.ego_id}, {"seed", scene.meta.seed},
+                         {"policy", doc["policy"]}, {"status", "ok"}, {"error", ""},
+                         {"ticks", maps_of_scene.size()}, {"metrics", metrics}});
+  }
+  doc["scenarios"] = scenarios;
+  nlohmann::json summary = nlohmann::json::object();
+  for (const auto& [k, s] : summarize(per_decision))
+    if (s.valid) summary[k] = round_metric(s.value);
+  doc["summary"] = {{"scenarios", per_scene.size()}, {"decisions", per_decision.size()}, {"metrics", summary}};
+  write_file_atomic(args.out + "/results.json", dump_json(doc));
+  nlohmann::json run = provenance();
+  run["command"] = "eval-open";
+  run["input"] = args.data;
+  run["policy"] = args.policy;
+  if (args.policy.rfind("gpt:", 0) == 0) run["model_hash"] = file_hash(args.policy.substr(4));
+  run["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  write_file_atomic(args.out + "/run.json", dump_json(run));
+  std::printf("eval-open %s: %zu decisions in %zu scenes; ADE@2s %.3f FDE@2s %.3f ADE@4s %.3f FDE@4s %.3f\n",
+              args.policy.c_str(), per_decision.size(), per_scene.size(), summary.value("ADE@2s", -1.0),
+              summary.value("FDE@2s", -1.0), summary.value("ADE@4s", -1.0), summary.value("FDE@4s", -1.0));
+  std::printf("wrote %s/results.json\n", args.out.c_str());
+  return 0;
+}
+
+const CommandRegistration registration(
+    "eval-open", "Open-loop decision metrics (ADE/FDE/ADR/FDR per horizon) of a policy on logged frames",
+    [](CLI::App& app) {
+      auto args = std::make_shared<EvalArgs>();
+      app.add_option("--policy,-p", args->policy, "cv, idm or gpt:<model.pt>")->capture_default_str();
+      app.add_option("--data,-d", args->data, "log databases, comma-separated")->required();
+      app.add_option("--split", args->split, "val, train or all")->capture_default_str();
+      app.add_option("--out,-o", args->out, "output folder")->capture_default_str();
+      app.add_option("--context", args->context, "K frames of history for non-GPT policies (GPT: the model's)")
+          ->capture_default_str();
+      app.add_option("--stride", args->stride, "evaluate every n-th frame of a scene")->capture_default_str();
+      app.add_option("--val-fraction", args->val_fraction, "as in `bevsim train`")->capture_default_str();
+      app.add_option("--val-family", args->val_families, "as in `bevsim train`");
+      app.add_option("--max-samples", args->max_samples, "evaluate at most this many decisions (0 = all)");
+      app.add_option("--device", args->device, "torch device for gpt")->capture_default_str();
+      return [args] { return eval_command(*args); };
+    });
+
+}  // namespace
+}  // namespace bevsim::tools

@@ -1,0 +1,211 @@
+// bevsim train: pre-train the GPT agent on driving logs with the paper's loss.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "agent/dataset.hpp"
+#include "agent/gpt.hpp"
+#include "sim/error.hpp"
+#include "tools/command.hpp"
+
+namespace bevsim::tools {
+namespace {
+
+struct TrainArgs {
+  std::string data;         // comma-separated log databases
+  std::string preset = "small";
+  std::string config;       // optional model YAML (overrides the preset)
+  std::string out = "model.pt";
+  long steps = 1000;
+  long val_every = 100;
+  long save_every = 100;
+  long log_every = 10;
+  int val_samples = 32;
+  int stride = 4;
+  double val_fraction = 0.1;
+  std::vector<std::string> val_families;
+  int loader_threads = 1;
+  int torch_threads = 1;
+  std::uint64_t seed = 0;
+  std::string device = "cpu";
+  bool resume = false;
+  std::string export_path;
+};
+
+std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// The rest of step `step`'s epoch: an epoch is floor(n / batch) whole batches of a shuffle seeded
+// by (seed + epoch). The order is a pure function of the seed and the step, so a resumed run sees
+// exactly the samples an uninterrupted one would.
+std::vector<agent::SampleRef> order_from(const std::vector<agent::SampleRef>& train, std::uint64_t seed,
+                                         std::int64_t step, int batch) {
+  const std::int64_t steps_per_epoch = static_cast<std::int64_t>(train.size()) / batch;
+  const std::int64_t epoch = step / steps_per_epoch, offset = (step % steps_per_epoch) * batch;
+  std::vector<agent::SampleRef> order = agent::shuffled(train, seed + static_cast<std::uint64_t>(epoch));
+  order.resize(static_cast<std::size_t>(steps_per_epoch * batch));
+  order.erase(order.begin(), order.begin() + offset);
+  return order;
+}
+
+int train_command(const TrainArgs& args) {
+  agent::GptConfig config = args.config.empty() ? agent::GptConfig::preset(args.preset)
+                                                : agent::load_gpt_config(args.config);
+  config.validate();
+  agent::GptRuntime runtime;
+  runtime.device = args.device;
+  runtime.threads = args.torch_threads;
+
+  agent::DatasetConfig data_config = agent::dataset_config_for(config);
+  data_config.stride = args.stride;
+  data_config.val_fraction = args.val_fraction;
+  data_config.val_families = args.val_families;
+  const std::vector<std::string> logs = split_commas(args.data);
+  if (logs.empty()) throw Error("--data: give one or more log databases, separated by commas");
+  const agent::Dataset dataset = agent::Dataset::open(logs, data_config);
+  const auto& train = dataset.samples(agent::Split::train);
+  const auto& val = dataset.samples(agent::Split::val);
+  if (train.size() < static_cast<std::size_t>(config.batch_size))
+    throw Error("--data: " + std::to_string(train.size()) + " training samples, fewer than one batch (scenes shorter "
+                "than K + 4 s, or all held out)");
+  std::printf("train: %zu scenes, %zu train samples, %zu val samples; preset %s, K=%d, %dx%d BEV, batch %d\n",
+              dataset.scenes().size(), train.size(), val.size(), config.preset_name.c_str(), config.context_steps,
+              config.bev_size, config.bev_size, config.batch_size);
+
+  const bool resuming = args.resume && std::filesystem::exists(args.out);
+  agent::GptTrainer trainer =
+      resuming ? agent::GptTrainer::resume(args.out, config, runtime) : agent::GptTrainer(config, runtime);
+  if (args.resume && !resuming) std::printf("train: %s does not exist yet; starting fresh\n", args.out.c_str());
+  if (resuming) std::printf("train: resuming %s at step %lld\n", args.out.c_str(), static_cast<long long>(trainer.step()));
+
+  const std::filesystem::path out_dir = std::filesystem::path(args.out).parent_path();
+  if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
+  const std::string csv_path = std::filesystem::path(args.out).replace_extension(".train.csv").string();
+  const bool csv_exists = resuming && std::filesystem::exists(csv_path);
+  std::ofstream csv(csv_path, resuming ? std::ios::app : std::ios::trunc);
+  if (!csv) throw Error(csv_path + ": cannot write the training log");
+  if (!csv_exists) csv << "step,split,total,decision_mse,prediction_mse,lr,samples_per_s\n";
+
+  // A fixed validation subset, the same at every evaluation.
+  std::vector<agent::GptSample> val_batch;
+  if (!val.empty()) {
+    agent::SampleBuilder builder(dataset);
+    const std::vector<agent::SampleRef> val_order = agent::shuffled(val, args.seed ^ 0x5eedull);
+    for (std::size_t i = 0; i < val_order.size() && static_cast<int>(i) < args.val_samples; ++i)
+      val_batch.push_back(builder.build(val_order[i]));
+  }
+  auto evaluate = [&] {
+    if (val_batch.empty()) return;
+    agent::GptLosses sum;
+    const std::size_t b = static_cast<std::size_t>(config.batch_size);
+    int batches = 0;
+    for (std::size_t i = 0; i < val_batch.size(); i += b) {
+      const std::vector<agent::GptSample> chunk(val_batch.begin() + static_cast<long>(i),
+                                                val_batch.begin() + static_cast<long>(std::min(i + b, val_batch.size())));
+      const agent::GptLosses l = trainer.evaluate(chunk);
+      sum.total += l.total;
+      sum.decision_mse += l.decision_mse;
+      sum.prediction_mse += l.prediction_mse;
+      ++batches;
+    }
+    std::printf("step %6lld  val    total %.5f  decision %.5f  prediction %.6f\n",
+                static_cast<long long>(trainer.step()), sum.total / batches, sum.decision_mse / batches,
+                sum.prediction_mse / batches);
+    csv << trainer.step() << ",val," << sum.total / batches << "," << sum.decision_mse / batches << ","
+        << sum.prediction_mse / batches << "," << trainer.learning_rate() << ",\n";
+    csv.flush();
+  };
+
+  agent::LoaderOptions loader_options;
+  loader_options.threads = args.loader_threads;
+  auto loader = std::make_unique<agent::DatasetLoader>(dataset, order_from(train, args.seed, trainer.step(), config.batch_size),
+                                                       loader_options);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto window_start = t0;
+  long window_samples = 0;
+  agent::GptLosses window;
+  int window_steps = 0;
+  if (trainer.step() == 0) evaluate();
+  while (trainer.step() < args.steps) {
+    std::vector<agent::GptSample> batch = loader->next_batch(static_cast<std::size_t>(config.batch_size));
+    if (batch.empty()) {  // the epoch is done: the next one, reshuffled
+      loader = std::make_unique<agent::DatasetLoader>(
+          dataset, order_from(train, args.seed, trainer.step(), config.batch_size), loader_options);
+      batch = loader->next_batch(static_cast<std::size_t>(config.batch_size));
+    }
+    const agent::GptLosses l = trainer.train_step(batch);
+    if (!std::isfinite(l.total)) throw Error("train: the loss became " + std::to_string(l.total) + " at step " +
+                                             std::to_string(trainer.step()) + "; lower the learning rate");
+    window.total += l.total;
+    window.decision_mse += l.decision_mse;
+    window.prediction_mse += l.prediction_mse;
+    ++window_steps;
+    window_samples += static_cast<long>(batch.size());
+    const std::int64_t step = trainer.step();
+    if (step % args.log_every == 0 || step == args.steps) {
+      const auto now = std::chrono::steady_clock::now();
+      const double secs = std::chrono::duration<double>(now - window_start).count();
+      const double rate = window_samples / std::max(secs, 1e-9);
+      const double elapsed = std::chrono::duration<double>(now - t0).count();
+      std::printf("step %6lld  train  total %.5f  decision %.5f  prediction %.6f  lr %.2e  %.2f samples/s  %.0f s\n",
+                  static_cast<long long>(step), window.total / window_steps, window.decision_mse / window_steps,
+                  window.prediction_mse / window_steps, trainer.learning_rate(), rate, elapsed);
+      std::fflush(stdout);
+      csv << step << ",train," << window.total / window_steps << "," << window.decision_mse / window_steps << ","
+          << window.prediction_mse / window_steps << "," << trainer.learning_rate() << "," << rate << "\n";
+      csv.flush();
+      window = {};
+      window_steps = 0;
+      window_samples = 0;
+      window_start = now;
+    }
+    if (step % args.val_every == 0) evaluate();
+    if (step % args.save_every == 0) trainer.save(args.out);
+  }
+  trainer.save(args.out);
+  std::printf("train: saved %s at step %lld; curves in %s\n", args.out.c_str(),
+              static_cast<long long>(trainer.step()), csv_path.c_str());
+  if (!args.export_path.empty()) {
+    trainer.save(args.export_path, /*with_training_state=*/false);
+    std::printf("train: exported the weights to %s\n", args.export_path.c_str());
+  }
+  return 0;
+}
+
+const CommandRegistration registration(
+    "train", "Pre-train the GPT agent on driving logs (paper loss, AdamW, linear warm-up)", [](CLI::App& app) {
+      auto args = std::make_shared<TrainArgs>();
+      app.add_option("--data,-d", args->data, "log databases from `bevsim record`, comma-separated")->required();
+      app.add_option("--preset", args->preset, "model preset: tiny, small or paper")->capture_default_str();
+      app.add_option("--config", args->config, "model YAML: `preset:` plus overrides of any field");
+      app.add_option("--out,-o", args->out, "checkpoint (written atomically; curves go to <out>.train.csv)")
+          ->capture_default_str();
+      app.add_option("--steps", args->steps, "train until this optimizer step")->capture_default_str();
+      app.add_flag("--resume", args->resume, "continue from --out exactly where it stopped");
+      app.add_option("--export", args->export_path, "also write a weights-only copy here (for shipping)");
+      app.add_option("--val-every", args->val_every, "steps between validation passes")->capture_default_str();
+      app.add_option("--save-every", args->save_every, "steps between checkpoints")->capture_default_str();
+      app.add_option("--log-every", args->log_every, "steps between progress lines")->capture_default_str();
+      app.add_option("--val-samples", args->val_samples, "validation sequences per pass")->capture_default_str();
+      app.add_option("--stride", args->stride, "use every n-th end frame of a scene")->capture_default_str();
+      app.add_option("--val-fraction", args->val_fraction, "share of scenes held out for validation")
+          ->capture_default_str();
+      app.add_option("--val-family", args->val_families, "scenario families held out entirely (repeatable)");
+      app.add_option("--loader-threads", args->loader_threads, "threads that rasterize samples")->capture_default_str();
+      app.add_option("--threads", args->torch_threads, "torch threads")->capture_default_str();
+      app.add_option("--seed", args->seed, "shuffling seed")->capture_default_str();
+      app.add_option("--device", args->device, "cpu or cuda (with a CUDA build of libtorch)")->capture_default_str();
+      return [args] { return train_command(*args); };
+    });
+
+}  // namespace
+}  // namespace bevsim::tools
