@@ -52,13 +52,7 @@ int regress_command(const RegressArgs& args) {
   WorkerOptions workers;
   workers.jobs = args.jobs;
   workers.timeout_s = args.timeout_s;
-  const std::vector<ScenarioResult> results = run_items(
-      suite.items,
-      [&](const SuiteItem& item) {
-        std::unique_ptr<Policy> policy = make_policy(args.policy, args.device);
-        return run_scenario(item.scenario, item.seed, *policy, options);
-      },
-      workers);
+  const std::vector<ScenarioResult> results = run_suite(suite.items, args.policy, args.device, options, workers);
   const int failed = write_run_outputs(args.out, suite, policy_name, results, "regress", args.policy, wall_start);
   const nlohmann::json current = read_json(args.out + "/results.json");
   if (args.update_baseline) {

@@ -42,13 +42,7 @@ int run_command(const RunArgs& args) {
   workers.jobs = args.jobs;
   workers.timeout_s = args.timeout_s;
   workers.in_process = args.gui;
-  const std::vector<ScenarioResult> results = run_items(
-      suite.items,
-      [&](const SuiteItem& item) {
-        std::unique_ptr<Policy> policy = make_policy(args.policy, args.device);
-        return run_scenario(item.scenario, item.seed, *policy, options);
-      },
-      workers);
+  const std::vector<ScenarioResult> results = run_suite(suite.items, args.policy, args.device, options, workers);
   const int failed = write_run_outputs(args.out, suite, policy_name, results, "run", args.policy, wall_start);
   return failed > 0 ? 2 : 0;
 }

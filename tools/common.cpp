@@ -125,4 +125,32 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const std::str
   return failed;
 }
 
+std::string markup_escape(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::vector<ScenarioResult> run_suite(const std::vector<SuiteItem>& items, const std::string& policy_spec,
+                                      const std::string& device, const RunOptions& options,
+                                      const WorkerOptions& workers) {
+  return run_items(
+      items,
+      [&](const SuiteItem& item) {
+        std::unique_ptr<Policy> policy = make_policy(policy_spec, device);
+        return run_scenario(item.scenario, item.seed, *policy, options);
+      },
+      workers);
+}
+
 }  // namespace bevsim::tools

@@ -7,9 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "sim/loop.hpp"
 #include "sim/policy.hpp"
 #include "sim/results.hpp"
 #include "sim/scenario.hpp"
+#include "tools/workers.hpp"
 
 namespace bevsim::tools {
 
@@ -32,5 +34,14 @@ nlohmann::json results_document(const std::string& suite, const std::string& pol
 int write_run_outputs(const std::string& dir, const Suite& suite, const std::string& policy_name,
                       const std::vector<ScenarioResult>& results, const std::string& command,
                       const std::string& policy_spec, std::chrono::steady_clock::time_point wall_start);
+
+// Escapes &, <, >, " and ' for HTML and XML text and attribute values.
+std::string markup_escape(const std::string& s);
+
+// Runs suite items under a policy given by its CLI spec, each in a worker process that makes its
+// own policy (see tools/workers.hpp). The results are in item order.
+std::vector<ScenarioResult> run_suite(const std::vector<SuiteItem>& items, const std::string& policy_spec,
+                                      const std::string& device, const RunOptions& options,
+                                      const WorkerOptions& workers);
 
 }  // namespace bevsim::tools

@@ -193,21 +193,6 @@ std::string format_comparison(const Comparison& c) {
   return out.str();
 }
 
-namespace {
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
-}
-}  // namespace
 
 std::string junit_xml(const nlohmann::json& current, const Comparison& c, const std::string& suite_name) {
   std::map<std::string, std::vector<const MetricChange*>> regressions;
@@ -216,21 +201,21 @@ std::string junit_xml(const nlohmann::json& current, const Comparison& c, const 
   int failures = 0, errors = 0;
   std::ostringstream cases;
   for (const auto& [key, s] : now) {
-    cases << "    <testcase classname=\"bevsim." << xml_escape(suite_name) << "\" name=\"" << xml_escape(key) << "\">\n";
+    cases << "    <testcase classname=\"bevsim." << markup_escape(suite_name) << "\" name=\"" << markup_escape(key) << "\">\n";
     if (s.value("status", "ok") != "ok") {
       ++errors;
-      cases << "      <error message=\"" << xml_escape(s.value("error", "failed")) << "\"/>\n";
+      cases << "      <error message=\"" << markup_escape(s.value("error", "failed")) << "\"/>\n";
     } else if (regressions.count(key)) {
       ++failures;
       std::ostringstream msg;
       for (const MetricChange* m : regressions[key])
         msg << m->metric << ": " << m->baseline << " -> " << m->current << "; ";
-      cases << "      <failure message=\"" << xml_escape(msg.str()) << "\"/>\n";
+      cases << "      <failure message=\"" << markup_escape(msg.str()) << "\"/>\n";
     }
     cases << "    </testcase>\n";
   }
   std::ostringstream out;
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n  <testsuite name=\"" << xml_escape(suite_name)
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n  <testsuite name=\"" << markup_escape(suite_name)
       << "\" tests=\"" << now.size() << "\" failures=\"" << failures << "\" errors=\"" << errors << "\">\n"
       << cases.str() << "  </testsuite>\n</testsuites>\n";
   return out.str();

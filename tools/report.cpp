@@ -1,6 +1,8 @@
 // `bevsim report`: loading results files, the paper's table, CSVs, and the Markdown / HTML pages.
 #include "tools/report.hpp"
 
+#include "tools/common.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -46,21 +48,6 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-std::string html_escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // Markdown table cells: a `|` would end the cell.
 std::string md_escape(const std::string& s) {
@@ -320,22 +307,22 @@ std::string code_spans(const std::string& escaped) {
 }
 
 std::string img_tag(const std::string& png, const std::string& alt) {
-  return "<img alt=\"" + html_escape(alt) + "\" src=\"data:image/png;base64," + base64(png) + "\">";
+  return "<img alt=\"" + markup_escape(alt) + "\" src=\"data:image/png;base64," + base64(png) + "\">";
 }
 
 std::string html(const std::vector<ReportInput>& inputs, const PaperTable& table, const std::vector<Plot>& plots,
                  const std::vector<ScenarioGroup>& groups, const std::vector<std::string>& notes) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>bevsim report: "
-    << html_escape(suites_text(inputs)) << "</title>\n<style>\n" << kCss << "</style>\n</head>\n<body>\n";
-  h << "<h1>bevsim report: " << html_escape(suites_text(inputs)) << "</h1>\n<p>Compared: ";
+    << markup_escape(suites_text(inputs)) << "</title>\n<style>\n" << kCss << "</style>\n</head>\n<body>\n";
+  h << "<h1>bevsim report: " << markup_escape(suites_text(inputs)) << "</h1>\n<p>Compared: ";
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const cv::Scalar c = policy_colour(i);
     char rgb[16];
     std::snprintf(rgb, sizeof rgb, "#%02x%02x%02x", static_cast<int>(c[2]), static_cast<int>(c[1]),
                   static_cast<int>(c[0]));
     h << (i ? ", " : "") << "<span class=\"swatch\" style=\"background:" << rgb << "\"></span>"
-      << html_escape(inputs[i].label);
+      << markup_escape(inputs[i].label);
   }
   h << " (" << inputs.size() << " results files).</p>\n";
 
@@ -352,7 +339,7 @@ std::string html(const std::vector<ReportInput>& inputs, const PaperTable& table
       while (i + span < table.rows.size() && table.rows[i + span].metric == row.metric) ++span;
       h << "<th rowspan=\"" << span << "\">" << row.metric << " (" << unit_label(row.metric) << ")</th>";
     }
-    h << "<td>" << html_escape(row.label) << "</td>";
+    h << "<td>" << markup_escape(row.label) << "</td>";
     for (const PaperCell& cell : row.cells) {
       if (!cell.value) h << "<td class=\"num\">—</td>";
       else if (cell.best) h << "<td class=\"num best\"><b>" << format_value(*cell.value) << "</b></td>";
@@ -360,7 +347,7 @@ std::string html(const std::vector<ReportInput>& inputs, const PaperTable& table
     }
     h << "</tr>\n";
   }
-  h << "</tbody>\n</table>\n<p class=\"note\">" << code_spans(html_escape(kTableNote)) << "</p>\n";
+  h << "</tbody>\n</table>\n<p class=\"note\">" << code_spans(markup_escape(kTableNote)) << "</p>\n";
   if (!table.metrics_without_data.empty()) {
     h << "<p class=\"note\">No input has ";
     for (std::size_t i = 0; i < table.metrics_without_data.size(); ++i)
@@ -371,7 +358,7 @@ std::string html(const std::vector<ReportInput>& inputs, const PaperTable& table
   if (!plots.empty()) {
     h << "<h2 id=\"plots\">Metrics versus horizon</h2>\n<div class=\"plots\">\n";
     for (const Plot& p : plots)
-      h << "<figure>" << img_tag(p.png, p.metric + " versus horizon") << "<figcaption>" << html_escape(p.metric)
+      h << "<figure>" << img_tag(p.png, p.metric + " versus horizon") << "<figcaption>" << markup_escape(p.metric)
         << " versus horizon</figcaption></figure>\n";
     h << "</div>\n";
   }
@@ -379,17 +366,17 @@ std::string html(const std::vector<ReportInput>& inputs, const PaperTable& table
   const std::vector<std::string> columns = scenario_columns(inputs);
   h << "<h2 id=\"scenarios\">Scenarios</h2>\n<table id=\"scenario-table\">\n<thead><tr><th>Scenario</th><th>Seed</th>"
        "<th>Policy</th><th>Status</th><th>distance (m)</th><th>collisions</th>";
-  for (const std::string& c : columns) h << "<th>" << html_escape(c) << "</th>";
+  for (const std::string& c : columns) h << "<th>" << markup_escape(c) << "</th>";
   h << "<th>Picture</th></tr></thead>\n<tbody>\n";
   for (const ScenarioGroup& g : groups) {
     bool first = true;
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       const ScenarioResult* r = g.results[i];
       if (!r) continue;
-      h << "<tr" << (first ? " class=\"group-start\"" : "") << "><td>" << html_escape(g.name) << "</td><td class=\"num\">"
-        << g.seed << "</td><td>" << html_escape(inputs[i].label) << "</td><td"
+      h << "<tr" << (first ? " class=\"group-start\"" : "") << "><td>" << markup_escape(g.name) << "</td><td class=\"num\">"
+        << g.seed << "</td><td>" << markup_escape(inputs[i].label) << "</td><td"
         << (r->status == "ok" ? "" : " class=\"status-failed\"") << ">"
-        << html_escape(r->status + (r->error.empty() ? "" : ": " + r->error)) << "</td><td class=\"num\">"
+        << markup_escape(r->status + (r->error.empty() ? "" : ": " + r->error)) << "</td><td class=\"num\">"
         << format_value(r->ego_distance_m) << "</td><td class=\"num\">" << collision_count(*r) << "</td>";
       for (const std::string& c : columns) {
         const auto it = r->metrics.find(c);
@@ -407,22 +394,22 @@ std::string html(const std::vector<ReportInput>& inputs, const PaperTable& table
   for (const ScenarioGroup& g : groups) {
     if (g.picture.empty()) continue;
     h << "<figure id=\"" << g.anchor() << "\">" << img_tag(g.png, g.name + " seed " + std::to_string(g.seed))
-      << "<figcaption>" << html_escape(g.name) << ", seed " << g.seed
-      << (g.map_note.empty() ? "" : " — " + html_escape(g.map_note)) << "</figcaption></figure>\n";
+      << "<figcaption>" << markup_escape(g.name) << ", seed " << g.seed
+      << (g.map_note.empty() ? "" : " — " + markup_escape(g.map_note)) << "</figcaption></figure>\n";
   }
 
   h << "<h2 id=\"provenance\">Provenance</h2>\n<table id=\"provenance-table\">\n<thead><tr><th></th>";
-  for (const ReportInput& in : inputs) h << "<th>" << html_escape(in.label) << "</th>";
+  for (const ReportInput& in : inputs) h << "<th>" << markup_escape(in.label) << "</th>";
   h << "</tr></thead>\n<tbody>\n";
   for (const ProvenanceRow& row : provenance_rows()) {
     h << "<tr><th>" << row.title << "</th>";
-    for (const ReportInput& in : inputs) h << "<td>" << html_escape(row.value(in)) << "</td>";
+    for (const ReportInput& in : inputs) h << "<td>" << markup_escape(row.value(in)) << "</td>";
     h << "</tr>\n";
   }
   h << "</tbody>\n</table>\n";
   if (!notes.empty()) {
     h << "<h2 id=\"notes\">Notes</h2>\n<ul>\n";
-    for (const std::string& n : notes) h << "<li>" << html_escape(n) << "</li>\n";
+    for (const std::string& n : notes) h << "<li>" << markup_escape(n) << "</li>\n";
     h << "</ul>\n";
   }
   h << "</body>\n</html>\n";

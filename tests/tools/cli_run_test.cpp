@@ -7,29 +7,21 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/io.hpp"
+#include "tests/tools/cli_support.hpp"
 
 namespace {
+using bevsim::test::run_bevsim;
 namespace fs = std::filesystem;
 
 const std::string kRoot = BEVSIM_SOURCE_DIR;
 
-int run(const std::string& args, const std::string& log) {
-  const std::string cmd = std::string(BEVSIM_BINARY) + " " + args + " >" + log + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string tmp(const std::string& name) {
-  const fs::path p = fs::path(BEVSIM_TEST_TMP) / "cli_run" / name;
-  fs::create_directories(p.parent_path());
-  return p.string();
-}
+std::string tmp(const std::string& name) { return bevsim::test::test_path("cli_run", name); }
 
 TEST(CliRun, SmokeSuiteWithExpertIsDeterministicAndScoresZero) {
   const std::string a = tmp("a"), b = tmp("b");
-  ASSERT_EQ(run("run " + kRoot + "/scenarios/suites/smoke.yaml --policy expert --out " + a, a + ".log"), 0)
+  ASSERT_EQ(run_bevsim("run " + kRoot + "/scenarios/suites/smoke.yaml --policy expert --out " + a, a + ".log"), 0)
       << bevsim::read_file(a + ".log");
-  ASSERT_EQ(run("run " + kRoot + "/scenarios/suites/smoke.yaml --policy expert --out " + b, b + ".log"), 0);
+  ASSERT_EQ(run_bevsim("run " + kRoot + "/scenarios/suites/smoke.yaml --policy expert --out " + b, b + ".log"), 0);
   const std::string ra = bevsim::read_file(a + "/results.json"), rb = bevsim::read_file(b + "/results.json");
   EXPECT_EQ(ra, rb) << "results.json must be byte-identical across runs";
   const auto doc = nlohmann::json::parse(ra);
@@ -52,13 +44,13 @@ TEST(CliRun, SmokeSuiteWithExpertIsDeterministicAndScoresZero) {
 TEST(CliRun, BadInputExitsTwoWithAMessage) {
   const std::string bad = tmp("bad.yaml");
   std::ofstream(bad) << "name: x\nnetwork: missing.net.xml\nego:\n  id: v\n";
-  EXPECT_EQ(run("run " + bad + " --out " + tmp("bad_out"), bad + ".log"), 2);
+  EXPECT_EQ(run_bevsim("run " + bad + " --out " + tmp("bad_out"), bad + ".log"), 2);
   const std::string log = bevsim::read_file(bad + ".log");
   EXPECT_NE(log.find("bad.yaml:2: network: file not found"), std::string::npos) << log;
-  EXPECT_EQ(run("run " + kRoot + "/scenarios/suites/smoke.yaml --policy nonsense --out " + tmp("x"), bad + ".2.log"), 2);
+  EXPECT_EQ(run_bevsim("run " + kRoot + "/scenarios/suites/smoke.yaml --policy nonsense --out " + tmp("x"), bad + ".2.log"), 2);
   EXPECT_NE(bevsim::read_file(bad + ".2.log").find("unknown policy"), std::string::npos);
-  EXPECT_EQ(run("frobnicate", bad + ".3.log"), 2);
-  EXPECT_EQ(run("--help", bad + ".4.log"), 0);
+  EXPECT_EQ(run_bevsim("frobnicate", bad + ".3.log"), 2);
+  EXPECT_EQ(run_bevsim("--help", bad + ".4.log"), 0);
   EXPECT_NE(bevsim::read_file(bad + ".4.log").find("run"), std::string::npos);
 }
 

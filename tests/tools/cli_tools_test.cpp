@@ -7,23 +7,15 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/io.hpp"
+#include "tests/tools/cli_support.hpp"
 
 namespace {
+using bevsim::test::run_bevsim;
 namespace fs = std::filesystem;
 
 const std::string kRoot = BEVSIM_SOURCE_DIR;
 
-int bevsim(const std::string& args, const std::string& log) {
-  const std::string cmd = std::string(BEVSIM_BINARY) + " " + args + " >" + log + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string tmp(const std::string& name) {
-  const fs::path p = fs::path(BEVSIM_TEST_TMP) / "cli_tools" / name;
-  fs::create_directories(p.parent_path());
-  return p.string();
-}
+std::string tmp(const std::string& name) { return bevsim::test::test_path("cli_tools", name); }
 
 TEST(CliPlan, StraightLineIsOkAndBadFieldsAreNamed) {
   nlohmann::json in;
@@ -33,7 +25,7 @@ TEST(CliPlan, StraightLineIsOkAndBadFieldsAreNamed) {
   for (int k = 1; k <= 40; ++k) in["waypoints"].push_back({1.0 * k, 0.0});
   const std::string path = tmp("plan.json"), out = tmp("traj.json");
   std::ofstream(path) << in.dump();
-  ASSERT_EQ(bevsim("plan --in " + path + " --out " + out, out + ".log"), 0) << bevsim::read_file(out + ".log");
+  ASSERT_EQ(run_bevsim("plan --in " + path + " --out " + out, out + ".log"), 0) << bevsim::read_file(out + ".log");
   const auto traj = nlohmann::json::parse(bevsim::read_file(out));
   EXPECT_EQ(traj["status"], "ok");
   ASSERT_EQ(traj["samples"].size(), 41u);
@@ -42,7 +34,7 @@ TEST(CliPlan, StraightLineIsOkAndBadFieldsAreNamed) {
   EXPECT_NEAR(traj["cost"].get<double>(), 0.0, 1e-12);
   in["initial"].erase("vy");
   std::ofstream(path) << in.dump();
-  EXPECT_EQ(bevsim("plan --in " + path, out + ".bad.log"), 2);
+  EXPECT_EQ(run_bevsim("plan --in " + path, out + ".bad.log"), 2);
   EXPECT_NE(bevsim::read_file(out + ".bad.log").find("initial.vy"), std::string::npos)
       << bevsim::read_file(out + ".bad.log");
 }
@@ -52,7 +44,7 @@ const std::string& recorded_log() {
   static const std::string db = [] {
     const std::string path = tmp("queue.db");
     fs::remove(path);
-    const int rc = bevsim("record " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --out " + path +
+    const int rc = run_bevsim("record " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --out " + path +
                               " --egos all --min-scene-s 10",
                           path + ".log");
     EXPECT_EQ(rc, 0) << bevsim::read_file(path + ".log");
@@ -64,29 +56,29 @@ const std::string& recorded_log() {
 TEST(CliRecord, EveryVehicleBecomesASceneAndLogsInfoCountsThem) {
   const std::string db = recorded_log();
   const std::string log = tmp("info.log");
-  ASSERT_EQ(bevsim("logs info " + db, log), 0);
+  ASSERT_EQ(run_bevsim("logs info " + db, log), 0);
   const std::string info = bevsim::read_file(log);
   EXPECT_NE(info.find("scenes:        7 (from 1 runs)"), std::string::npos) << info;  // 6 queued cars + the ego
   EXPECT_NE(info.find("redlight_queue"), std::string::npos);
   // Only the scenario's ego, appended to the same file: one more scene.
-  ASSERT_EQ(bevsim("record " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --out " + db +
+  ASSERT_EQ(run_bevsim("record " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --out " + db +
                        " --egos ego --min-scene-s 10",
                    log),
             0);
-  ASSERT_EQ(bevsim("logs info " + db, log), 0);
+  ASSERT_EQ(run_bevsim("logs info " + db, log), 0);
   EXPECT_NE(bevsim::read_file(log).find("scenes:        8 (from 2 runs)"), std::string::npos)
       << bevsim::read_file(log);
   // A file that is not a log is an error that names it.
   const std::string junk = tmp("junk.db");
   std::ofstream(junk) << "not a database at all";
-  EXPECT_EQ(bevsim("logs info " + junk, log), 2);
+  EXPECT_EQ(run_bevsim("logs info " + junk, log), 2);
   EXPECT_NE(bevsim::read_file(log).find("junk.db"), std::string::npos);
 }
 
 TEST(CliRender, WritesFramesAndAVideo) {
   const std::string out = tmp("render");
   fs::remove_all(out);
-  ASSERT_EQ(bevsim("render " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --out " + out +
+  ASSERT_EQ(run_bevsim("render " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --out " + out +
                        " --every 50 --duration 10 --video",
                    out + ".log"),
             0)
@@ -102,7 +94,7 @@ TEST(CliRender, WritesFramesAndAVideo) {
 
 TEST(CliEvalOpen, ConstantVelocityGetsEveryHorizon) {
   const std::string out = tmp("eval-cv");
-  ASSERT_EQ(bevsim("eval-open --policy cv --data " + recorded_log() + " --split all --stride 20 --out " + out,
+  ASSERT_EQ(run_bevsim("eval-open --policy cv --data " + recorded_log() + " --split all --stride 20 --out " + out,
                    out + ".log"),
             0)
       << bevsim::read_file(out + ".log");
@@ -122,10 +114,10 @@ TEST(CliTrain, ResumeContinuesExactlyAsAnUninterruptedRun) {
   const std::string db = recorded_log();
   const std::string a = tmp("train-a/model.pt"), b = tmp("train-b/model.pt");
   const std::string common = " --data " + db + " --preset tiny --val-every 1000 --save-every 1000 --log-every 1 --stride 10";
-  ASSERT_EQ(bevsim("train" + common + " --out " + a + " --steps 6 --export " + a + ".w", a + ".log"), 0)
+  ASSERT_EQ(run_bevsim("train" + common + " --out " + a + " --steps 6 --export " + a + ".w", a + ".log"), 0)
       << bevsim::read_file(a + ".log");
-  ASSERT_EQ(bevsim("train" + common + " --out " + b + " --steps 3", b + ".log"), 0) << bevsim::read_file(b + ".log");
-  ASSERT_EQ(bevsim("train" + common + " --out " + b + " --steps 6 --resume --export " + b + ".w", b + ".2.log"), 0)
+  ASSERT_EQ(run_bevsim("train" + common + " --out " + b + " --steps 3", b + ".log"), 0) << bevsim::read_file(b + ".log");
+  ASSERT_EQ(run_bevsim("train" + common + " --out " + b + " --steps 6 --resume --export " + b + ".w", b + ".2.log"), 0)
       << bevsim::read_file(b + ".2.log");
   EXPECT_NE(bevsim::read_file(b + ".2.log").find("resuming"), std::string::npos);
   EXPECT_EQ(bevsim::read_file(a + ".w"), bevsim::read_file(b + ".w")) << "resumed weights differ";
@@ -134,17 +126,17 @@ TEST(CliTrain, ResumeContinuesExactlyAsAnUninterruptedRun) {
   EXPECT_NE(csv.find("\n6,train,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n3,train,"), std::string::npos) << csv;
   // A weights-only export cannot be resumed from, and says so.
-  EXPECT_EQ(bevsim("train" + common + " --out " + a + ".w --steps 8 --resume", a + ".3.log"), 2);
+  EXPECT_EQ(run_bevsim("train" + common + " --out " + a + ".w --steps 8 --resume", a + ".3.log"), 2);
   EXPECT_NE(bevsim::read_file(a + ".3.log").find("weights-only"), std::string::npos)
       << bevsim::read_file(a + ".3.log");
   // The model drives: a closed-loop run with it completes (whatever it scores untrained).
   const std::string run = tmp("gpt-run");
-  EXPECT_EQ(bevsim("run " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --duration 2 --policy gpt:" + a +
+  EXPECT_EQ(run_bevsim("run " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --duration 2 --policy gpt:" + a +
                        ".w --out " + run,
                    run + ".log"),
             0)
       << bevsim::read_file(run + ".log");
-  EXPECT_EQ(bevsim("run " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --policy gpt:" + tmp("junk.db") +
+  EXPECT_EQ(run_bevsim("run " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --policy gpt:" + tmp("junk.db") +
                        " --out " + run,
                    run + ".bad.log"),
             2);

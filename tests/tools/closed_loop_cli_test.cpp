@@ -8,24 +8,16 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/io.hpp"
+#include "tests/tools/cli_support.hpp"
 
 namespace {
+using bevsim::test::run_bevsim;
 namespace fs = std::filesystem;
 
 const std::string kRoot = BEVSIM_SOURCE_DIR;
 const std::string kSmoke = kRoot + "/scenarios/suites/smoke.yaml";
 
-int bevsim(const std::string& args, const std::string& log) {
-  const std::string cmd = std::string(BEVSIM_BINARY) + " " + args + " >" + log + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string tmp(const std::string& name) {
-  const fs::path p = fs::path(BEVSIM_TEST_TMP) / "closed_loop_cli" / name;
-  fs::create_directories(p.parent_path());
-  return p.string();
-}
+std::string tmp(const std::string& name) { return bevsim::test::test_path("closed_loop_cli", name); }
 
 nlohmann::json results(const std::string& dir) {
   return nlohmann::json::parse(bevsim::read_file(dir + "/results.json"));
@@ -38,7 +30,7 @@ const std::string& smoke_run(const std::string& policy, int jobs) {
   auto it = done.find(key);
   if (it != done.end()) return it->second;
   const std::string dir = tmp(key);
-  const int rc = bevsim("run " + kSmoke + " --policy " + policy + " -j " + std::to_string(jobs) + " --out " + dir,
+  const int rc = run_bevsim("run " + kSmoke + " --policy " + policy + " -j " + std::to_string(jobs) + " --out " + dir,
                         dir + ".log");
   EXPECT_EQ(rc, 0) << bevsim::read_file(dir + ".log");
   return done.emplace(key, dir).first->second;
@@ -94,7 +86,7 @@ TEST(ClosedLoop, OneAndFourWorkersGiveIdenticalBytes) {
 
 TEST(Regress, SmokeSuiteWithIdmPassesAgainstTheCommittedBaseline) {
   const std::string out = tmp("regress-ok");
-  const int rc = bevsim("regress " + kSmoke + " --policy idm -j 2 --baseline " + kRoot +
+  const int rc = run_bevsim("regress " + kSmoke + " --policy idm -j 2 --baseline " + kRoot +
                             "/scenarios/suites/smoke.idm.baseline.json --tolerance " + kRoot +
                             "/scenarios/suites/smoke.tolerance.yaml --junit " + out + "/junit.xml --out " + out,
                         out + ".log");
@@ -111,7 +103,7 @@ TEST(Regress, AWorsenedMetricExitsOneAndIsNamed) {
   const std::string path = tmp("better-baseline.json");
   std::ofstream(path) << base.dump(2);
   const std::string out = tmp("regress-worse");
-  EXPECT_EQ(bevsim("regress " + kSmoke + " --policy idm -j 2 --baseline " + path + " --out " + out, out + ".log"), 1);
+  EXPECT_EQ(run_bevsim("regress " + kSmoke + " --policy idm -j 2 --baseline " + path + " --out " + out, out + ".log"), 1);
   const std::string log = bevsim::read_file(out + ".log");
   EXPECT_NE(log.find("REGRESSIONS (1)"), std::string::npos) << log;
   EXPECT_NE(log.find("intersection seed=1"), std::string::npos) << log;
@@ -127,7 +119,7 @@ TEST(Regress, AFailingScenarioExitsTwoAndTheOthersStillReport) {
   std::ofstream(dir + "/suite.yaml") << "name: mixed\nscenarios:\n  - broken.yaml\n  - " << kRoot
                                      << "/scenarios/redlight_queue/redlight_queue.yaml\nduration_s: 3\n";
   const std::string out = tmp("regress-mixed");
-  const int rc = bevsim("regress " + dir + "/suite.yaml --policy idm --update-baseline --baseline " +
+  const int rc = run_bevsim("regress " + dir + "/suite.yaml --policy idm --update-baseline --baseline " +
                             tmp("never.json") + " --out " + out,
                         out + ".log");
   EXPECT_EQ(rc, 2) << bevsim::read_file(out + ".log");
@@ -143,9 +135,9 @@ TEST(Regress, AFailingScenarioExitsTwoAndTheOthersStillReport) {
 
 TEST(Regress, ShardsMergeToTheWholeRun) {
   const std::string a = tmp("shard1"), b = tmp("shard2"), merged = tmp("merged.json");
-  ASSERT_EQ(bevsim("run " + kSmoke + " --policy idm --shard 1/2 --out " + a, a + ".log"), 0);
-  ASSERT_EQ(bevsim("run " + kSmoke + " --policy idm --shard 2/2 --out " + b, b + ".log"), 0);
-  ASSERT_EQ(bevsim("merge " + a + "/results.json " + b + "/results.json --out " + merged, merged + ".log"), 0);
+  ASSERT_EQ(run_bevsim("run " + kSmoke + " --policy idm --shard 1/2 --out " + a, a + ".log"), 0);
+  ASSERT_EQ(run_bevsim("run " + kSmoke + " --policy idm --shard 2/2 --out " + b, b + ".log"), 0);
+  ASSERT_EQ(run_bevsim("merge " + a + "/results.json " + b + "/results.json --out " + merged, merged + ".log"), 0);
   EXPECT_EQ(bevsim::read_file(merged), bevsim::read_file(smoke_run("idm", 1) + "/results.json"));
 }
 

@@ -7,32 +7,27 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "sim/io.hpp"
+#include "tests/tools/cli_support.hpp"
 
 namespace {
+using bevsim::test::run_bevsim;
 namespace fs = std::filesystem;
 
 const std::string kRoot = BEVSIM_SOURCE_DIR;
 
-int run(const std::string& args, const std::string& log) {
-  const std::string cmd = std::string(BEVSIM_BINARY) + " " + args + " >" + log + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 std::string tmp(const std::string& name) {
-  const fs::path p = fs::path(BEVSIM_TEST_TMP) / "report_cli" / name;
+  const std::string p = bevsim::test::test_path("report_cli", name);
   fs::remove_all(p);
-  fs::create_directories(p.parent_path());
-  return p.string();
+  return p;
 }
 
 TEST(ReportCli, RunsThenReportsWithTheRoadMap) {
   const std::string cv = tmp("cv"), expert = tmp("expert"), out = tmp("report");
   const std::string scenario = kRoot + "/scenarios/intersection/intersection.yaml";
-  ASSERT_EQ(run("run " + scenario + " --policy cv --duration 6 --out " + cv, cv + ".log"), 0) << bevsim::read_file(cv + ".log");
-  ASSERT_EQ(run("run " + scenario + " --policy expert --duration 6 --out " + expert, expert + ".log"), 0)
+  ASSERT_EQ(run_bevsim("run " + scenario + " --policy cv --duration 6 --out " + cv, cv + ".log"), 0) << bevsim::read_file(cv + ".log");
+  ASSERT_EQ(run_bevsim("run " + scenario + " --policy expert --duration 6 --out " + expert, expert + ".log"), 0)
       << bevsim::read_file(expert + ".log");
-  ASSERT_EQ(run("report " + cv + "/results.json " + expert + "/results.json --out " + out, out + ".log"), 0)
+  ASSERT_EQ(run_bevsim("report " + cv + "/results.json " + expert + "/results.json --out " + out, out + ".log"), 0)
       << bevsim::read_file(out + ".log");
   for (const char* f : {"report.md", "index.html", "summary.csv", "scenarios.csv", "plots/scenario-intersection-s1.png"})
     EXPECT_TRUE(fs::is_regular_file(out + "/" + f)) << f;
@@ -56,7 +51,7 @@ TEST(ReportCli, RunsThenReportsWithTheRoadMap) {
 
 TEST(ReportCli, BadInputExitsTwoNamingTheFile) {
   const std::string out = tmp("bad");
-  EXPECT_EQ(run("report /nonexistent/results.json --out " + out, out + ".log"), 2);
+  EXPECT_EQ(run_bevsim("report /nonexistent/results.json --out " + out, out + ".log"), 2);
   const std::string log = bevsim::read_file(out + ".log");
   EXPECT_NE(log.find("bevsim: error: /nonexistent/results.json: results file not found"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out));

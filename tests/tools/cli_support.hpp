@@ -1,0 +1,24 @@
+// Helpers for tests that drive the `bevsim` binary.
+#pragma once
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace bevsim::test {
+
+// Runs `bevsim <args>` with stdout and stderr into `log`; returns the exit code (-1 on a signal).
+inline int run_bevsim(const std::string& args, const std::string& log) {
+  const std::string cmd = std::string(BEVSIM_BINARY) + " " + args + " >" + log + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A path under the build's test folder, BEVSIM_TEST_TMP/<group>/<name>, with its parent created.
+inline std::string test_path(const std::string& group, const std::string& name) {
+  const std::filesystem::path p = std::filesystem::path(BEVSIM_TEST_TMP) / group / name;
+  std::filesystem::create_directories(p.parent_path());
+  return p.string();
+}
+
+}  // namespace bevsim::test
