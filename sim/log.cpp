@@ -543,6 +543,53 @@ void LogWriter::abort_run() {
   w.reset_run();
 }
 
+void LogWriter::append_log(const std::string& other_path) {
+  Impl& w = *impl_;
+  if (w.in_run) throw Error(w.c->path + ": append_log: a run is open");
+  LogReader::open(other_path);  // refuses a missing, corrupt or foreign file, naming it
+  sqlite3* db = w.c->db;
+  auto exec = [&](const std::string& sql, const char* what) {
+    char* message = nullptr;
+    if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
+      const std::string why = message ? message : "unknown error";
+      sqlite3_free(message);
+      sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+      sqlite3_exec(db, "DETACH DATABASE part", nullptr, nullptr, nullptr);
+      throw Error(w.c->path + ": append_log(" + other_path + "): " + what + ": " + why);
+    }
+  };
+  auto max_id = [&](const char* table) {
+    sqlite3_stmt* stmt = nullptr;
+    const std::string sql = std::string("SELECT COALESCE(MAX(id), 0) FROM main.") + table;
+    std::int64_t value = 0;
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr) == SQLITE_OK && sqlite3_step(stmt) == SQLITE_ROW)
+      value = sqlite3_column_int64(stmt, 0);
+    sqlite3_finalize(stmt);
+    return std::to_string(value);
+  };
+  std::string quoted = "'";
+  for (char ch : other_path) quoted += ch == '\'' ? std::string("''") : std::string(1, ch);
+  quoted += "'";
+  exec("ATTACH DATABASE " + quoted + " AS part", "cannot attach");
+  exec("BEGIN IMMEDIATE", "cannot begin");
+  const std::string run_off = max_id("run"), frame_off = max_id("frame"), scene_off = max_id("scene");
+  exec("INSERT INTO main.run SELECT id + " + run_off + ", scenario, seed, network_path, network_hash, dt, "
+       "first_frame_id + " + frame_off + ", frame_count, created_at FROM part.run ORDER BY id",
+       "cannot copy runs");
+  exec("INSERT INTO main.frame SELECT id + " + frame_off + ", run_id + " + run_off + ", idx, t FROM part.frame ORDER BY id",
+       "cannot copy frames");
+  exec("INSERT INTO main.actor_state SELECT frame_id + " + frame_off +
+       ", actor_id, kind, x, y, yaw, speed, accel, length, width FROM part.actor_state",
+       "cannot copy actor states");
+  exec("INSERT INTO main.signal_state SELECT frame_id + " + frame_off + ", lane_id, state FROM part.signal_state",
+       "cannot copy signal states");
+  exec("INSERT INTO main.scene SELECT id + " + scene_off + ", run_id + " + run_off +
+       ", ego_id, first_frame, last_frame, frame_count, duration FROM part.scene ORDER BY id",
+       "cannot copy scenes");
+  exec("COMMIT", "cannot commit");
+  exec("DETACH DATABASE part", "cannot detach");
+}
+
 bool LogWriter::in_run() const { return impl_->in_run; }
 const std::string& LogWriter::path() const { return impl_->c->path; }
 

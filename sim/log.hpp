@@ -111,6 +111,10 @@ class LogWriter {
   void commit_run();
   // Discards the open run, if any.
   void abort_run();
+  // Appends every run and scene of another bevsim log (e.g. a worker's part file) in one
+  // transaction, renumbering ids; all or nothing. Not while a run is open. Throws bevsim::Error
+  // naming `other_path` if it is not a readable bevsim log of this format.
+  void append_log(const std::string& other_path);
 
   bool in_run() const;
   const std::string& path() const;

@@ -75,6 +75,22 @@ TEST(CliRecord, EveryVehicleBecomesASceneAndLogsInfoCountsThem) {
   EXPECT_NE(bevsim::read_file(log).find("junk.db"), std::string::npos);
 }
 
+TEST(CliRecord, TwoWorkersWriteTheSameScenesAsOne) {
+  const std::string one = tmp("smoke-j1.db"), two = tmp("smoke-j2.db");
+  fs::remove(one);
+  fs::remove(two);
+  const std::string args = " " + kRoot + "/scenarios/suites/smoke.yaml --egos all --min-scene-s 10 --duration 12";
+  ASSERT_EQ(run_bevsim("record" + args + " --out " + one, one + ".log"), 0) << bevsim::read_file(one + ".log");
+  ASSERT_EQ(run_bevsim("record" + args + " -j 2 --out " + two, two + ".log"), 0) << bevsim::read_file(two + ".log");
+  ASSERT_EQ(run_bevsim("logs info " + one, one + ".info"), 0);
+  ASSERT_EQ(run_bevsim("logs info " + two, two + ".info"), 0);
+  // Same summary apart from the header line (file name and creation time).
+  auto body = [](const std::string& text) { return text.substr(text.find('\n') + 1); };
+  EXPECT_EQ(body(bevsim::read_file(one + ".info")), body(bevsim::read_file(two + ".info")));
+  EXPECT_NE(bevsim::read_file(two + ".info").find("(from 4 runs)"), std::string::npos) << bevsim::read_file(two + ".info");
+  EXPECT_FALSE(fs::exists(two + ".part-grid3-s1")) << "part files are removed after the merge";
+}
+
 TEST(CliRender, WritesFramesAndAVideo) {
   const std::string out = tmp("render");
   fs::remove_all(out);
