@@ -13,6 +13,6 @@ target_link_libraries(bevsim_tools PUBLIC bevsim_agent bevsim_sim CLI11::CLI11 n
 add_executable(bevsim main.cpp ${tools_commands})
 target_link_libraries(bevsim PRIVATE bevsim_tools yaml-cpp bevsim_options)
 if(BEVSIM_WITH_MPI)
-  target_link_libraries(bevsim PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(bevsim PRIVATE BEVSIM_WITH_MPI=1)
+  target_link_libraries(bevsim_tools PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(bevsim_tools PUBLIC BEVSIM_WITH_MPI=1)
 endif()

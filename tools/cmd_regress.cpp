@@ -1,6 +1,7 @@
 // bevsim regress: run a suite and compare each scenario's metrics with a baseline.
 // bevsim merge: join shard results into one results.json.
 #include <chrono>
+#include <algorithm>
 #include <cstdio>
 
 #include "sim/error.hpp"
@@ -8,6 +9,7 @@
 #include "sim/loop.hpp"
 #include "tools/command.hpp"
 #include "tools/common.hpp"
+#include "tools/mpi.hpp"
 #include "tools/regress.hpp"
 #include "tools/workers.hpp"
 
@@ -40,6 +42,11 @@ int regress_command(const RegressArgs& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   Suite suite = load_suite(args.suite);
   if (!args.shard.empty()) suite.items = shard_items(suite.items, args.shard);
+  // Under mpirun each rank takes its deterministic slice; rank 0 merges and compares.
+  const MpiWorld mpi = mpi_world();
+  const std::vector<SuiteItem> all_items = suite.items;
+  if (mpi.size > 1)
+    suite.items = shard_items(suite.items, std::to_string(mpi.rank + 1) + "/" + std::to_string(mpi.size));
   const ToleranceTable tolerances = args.tolerance.empty() ? ToleranceTable{} : load_tolerances(args.tolerance);
   nlohmann::json baseline;
   if (!args.update_baseline) {
@@ -52,7 +59,24 @@ int regress_command(const RegressArgs& args) {
   WorkerOptions workers;
   workers.jobs = args.jobs;
   workers.timeout_s = args.timeout_s;
-  const std::vector<ScenarioResult> results = run_suite(suite.items, args.policy, args.device, options, workers);
+  // An MPI rank is a process of its own already: no forked workers (MPI and fork() mix badly).
+  workers.in_process = mpi.size > 1 && args.jobs == 1;
+  std::vector<ScenarioResult> results = run_suite(suite.items, args.policy, args.device, options, workers);
+  if (mpi.size > 1) {
+    nlohmann::json mine = nlohmann::json::array();
+    for (const ScenarioResult& r : results) mine.push_back(to_json(r, /*with_paths=*/true));
+    const std::vector<std::string> gathered = mpi_gather(mine.dump());
+    mpi_finalize();
+    if (mpi.rank != 0) return 0;  // rank 0 reports for the whole suite
+    results.clear();
+    for (const std::string& part : gathered)
+      for (const auto& entry : nlohmann::json::parse(part)) results.push_back(scenario_result_from_json(entry));
+    std::sort(results.begin(), results.end(), [](const ScenarioResult& a, const ScenarioResult& b) {
+      return a.name != b.name ? a.name < b.name : a.seed < b.seed;
+    });
+    suite.items = all_items;
+    std::printf("regress: merged the results of %d MPI ranks\n", mpi.size);
+  }
   const int failed = write_run_outputs(args.out, suite, policy_name, results, "regress", args.policy, wall_start);
   const nlohmann::json current = read_json(args.out + "/results.json");
   if (args.update_baseline) {

@@ -13,6 +13,8 @@ packages=(
   libcli11-dev libtorch-dev
   # libtorch runs >10x slower on reference BLAS
   libopenblas0-pthread
+  # `mpirun -np N bevsim regress` (the release preset builds with BEVSIM_WITH_MPI=ON)
+  libopenmpi-dev openmpi-bin
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the report test loads the HTML in a real headless browser
