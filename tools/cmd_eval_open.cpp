@@ -96,18 +96,40 @@ class OpenLoopPredictor {
   }
 
  private:
-  static std::vector<Vec2> decide(Policy& policy, const std::vector<Frame>& window, std::size_t now,
+  std::vector<Vec2> decide(Policy& policy, const std::vector<Frame>& window, std::size_t now,
                                   const RoadMap& map, const std::vector<std::string>& route) {
     std::deque<Frame> history(window.begin(), window.begin() + static_cast<long>(now) + 1);
     PolicyInput input;
     input.history = &history;
     input.map = &map;
     input.ego_route = &route;
-    Decision d = policy.decide(input);
-    check_decision(d);
-    if (!d.valid) throw Error("policy " + policy.name() + " failed: " + d.error);
-    return d.waypoints_ego;
+    Decision d;
+    try {
+      d = policy.decide(input);
+      check_decision(d);
+    } catch (const std::exception& e) {
+      d.valid = false;
+    }
+    if (d.valid) return d.waypoints_ego;
+    // As in the closed loop, a failed decision becomes braking along the current heading.
+    ++failures_;
+    std::vector<Vec2> braking;
+    double v = window[now].ego.speed, s = 0.0;
+    for (int i = 0; i < kDecisionSteps; ++i) {
+      const double v_next = std::max(0.0, v - kBrakingDecel * kDecisionDt);
+      s += 0.5 * (v + v_next) * kDecisionDt;
+      v = v_next;
+      braking.emplace_back(s, 0.0);
+    }
+    return braking;
   }
+
+ public:
+  long failures() const { return failures_; }
+
+ private:
+  static constexpr double kBrakingDecel = 4.0;  // m/s^2
+  long failures_ = 0;
 
   std::string spec_;
 #ifdef BEVSIM_HAVE_GPT
@@ -185,7 +207,10 @@ int eval_command(const EvalArgs& args) {
   nlohmann::json summary = nlohmann::json::object();
   for (const auto& [k, s] : summarize(per_decision))
     if (s.valid) summary[k] = round_metric(s.value);
-  doc["summary"] = {{"scenarios", per_scene.size()}, {"decisions", per_decision.size()}, {"metrics", summary}};
+  doc["summary"] = {{"scenarios", per_scene.size()},
+                    {"decisions", per_decision.size()},
+                    {"failed_decisions", predictor.failures()},  // scored as braking
+                    {"metrics", summary}};
   write_file_atomic(args.out + "/results.json", dump_json(doc));
   nlohmann::json run = provenance();
   run["command"] = "eval-open";
@@ -194,6 +219,8 @@ int eval_command(const EvalArgs& args) {
   if (args.policy.rfind("gpt:", 0) == 0) run["model_hash"] = file_hash(args.policy.substr(4));
   run["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_file_atomic(args.out + "/run.json", dump_json(run));
+  if (predictor.failures() > 0)
+    std::printf("eval-open: %ld decisions failed and were scored as braking\n", predictor.failures());
   std::printf("eval-open %s: %zu decisions in %zu scenes; ADE@2s %.3f FDE@2s %.3f ADE@4s %.3f FDE@4s %.3f\n",
               args.policy.c_str(), per_decision.size(), per_scene.size(), summary.value("ADE@2s", -1.0),
               summary.value("FDE@2s", -1.0), summary.value("ADE@4s", -1.0), summary.value("FDE@4s", -1.0));
