@@ -266,7 +266,16 @@ class BevGptImpl : public nn::Module {
     return ln_f_(x);
   }
   // (..., C) -> (..., 80) in model units
-  torch::Tensor decide_head(const torch::Tensor& h) { return decision_head_->forward(h); }
+  // (N, C) and the ego speed at the decision (N,) in m/s -> (N, 80) in model units: the head's
+  // output, plus with cv_prior the constant-velocity waypoints (speed * t, 0).
+  torch::Tensor decide_head(const torch::Tensor& h, const torch::Tensor& speed) {
+    auto out = decision_head_->forward(h);
+    if (!config_.cv_prior) return out;
+    auto t = torch::arange(1, kGptWaypoints + 1, h.options()) * 0.1;                      // (40,)
+    auto x = speed.unsqueeze(1) * t.unsqueeze(0) / config_.waypoint_scale_m;            // (N, 40)
+    auto prior = torch::stack({x, torch::zeros_like(x)}, 2).view({h.size(0), 2 * kGptWaypoints});
+    return out + prior;
+  }
   // (N, C) -> (N, 2, H, W)
   torch::Tensor predict_dyn(const torch::Tensor& h) { return dyn_decoder_->forward(h); }
 
@@ -285,7 +294,9 @@ class BevGptImpl : public nn::Module {
     const auto ctx = make_context(interleaved_steps(T), 2 * T, config_.context_steps, bev.device());
     auto h = transformer(x, ctx, nullptr).view({B, T, 2, C});
     // 3. heads: decisions on s_t, predictions on a_t
-    auto waypoints = decide_head(h.select(2, 0)).view({B, T, kGptWaypoints, 2});
+    // The speed known at s_t is the one in a_{t-1} (none at the first step).
+    auto speed = torch::cat({torch::zeros({B, 1}, motion.options()), motion.select(2, 3).slice(1, 0, T - 1)}, 1);
+    auto waypoints = decide_head(h.select(2, 0).reshape({B * T, C}), speed.reshape({B * T})).view({B, T, kGptWaypoints, 2});
     auto dyn = predict_dyn(h.select(2, 1).reshape({B * T, C})).view({B, T, kGptDynChannels, H, H});
     return {waypoints, dyn};
   }
@@ -559,7 +570,8 @@ std::array<float, 2 * kGptWaypoints> GptModel::decide(const float* bev, const fl
     // 2. one pass over the new tokens, attending over the cache
     const auto ctx = make_context(key_steps, x.size(1), c.context_steps, m.device);
     auto h = m.net->transformer(x, ctx, &m.cache);
-    auto waypoints = m.net->decide_head(h.select(1, x.size(1) - 1)) * c.waypoint_scale_m;
+    auto speed = torch::full({1}, last_motion ? last_motion[3] : 0.0f, opts).to(m.device);
+    auto waypoints = m.net->decide_head(h.select(1, x.size(1) - 1), speed) * c.waypoint_scale_m;
     auto cpu = waypoints.to(torch::kCPU).contiguous();
     std::memcpy(out.data(), cpu.data_ptr<float>(), sizeof(float) * out.size());
     // 3. slide the window: tokens of step t-K+1 and later are all any later query can see

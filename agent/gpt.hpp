@@ -55,6 +55,10 @@ struct GptConfig {
 
   // Input raster. The rasterizer must be configured to produce exactly this.
   int bev_size = 64;          // H = W, px
+  // 1: the decision head predicts the residual to a constant-velocity prior (the ego keeps the
+  // speed of the last motion token, straight ahead), which keeps short horizons accurate from the
+  // first steps of training; 0: it predicts the waypoints directly (checkpoints that predate it).
+  int cv_prior = 1;
   double bev_m_per_px = 1.75;  // m/px, = 112 m / bev_size; not used by the network, tells the rasterizer what to make
 
   // BEV encoder (and, mirrored, the prediction decoder). A stem conv with kernel = stride = patch

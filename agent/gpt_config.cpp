@@ -82,6 +82,7 @@ std::optional<std::string> GptConfig::problem() const {
                                std::to_string(divisor));
   if (n_layer < 1 || n_layer > 64) return bad("n_layer", "must be in [1, 64]");
   if (n_head < 1) return bad("n_head", "must be >= 1");
+  if (cv_prior != 0 && cv_prior != 1) return bad("cv_prior", "must be 0 or 1");
   if (n_embd < 1 || n_embd % n_head != 0)
     return bad("n_embd", "must be a positive multiple of n_head");
   if (mlp_hidden < 1) return bad("mlp_hidden", "must be >= 1");
@@ -151,6 +152,7 @@ std::optional<std::string> GptConfig::architecture_mismatch(const GptConfig& o) 
   cmp("mlp_hidden", mlp_hidden, o.mlp_hidden);
   cmp("context_steps", context_steps, o.context_steps);
   cmp("waypoint_scale_m", waypoint_scale_m, o.waypoint_scale_m);
+  cmp("cv_prior", cv_prior, o.cv_prior);
   cmp("motion_scale", motion_scale, o.motion_scale);
   return found;
 }
@@ -234,6 +236,7 @@ const std::map<std::string, Field>& fields() {
       field("context_steps", &GptConfig::context_steps, yaml_int),
       field("dropout", &GptConfig::dropout, yaml_double),
       field("waypoint_scale_m", &GptConfig::waypoint_scale_m, yaml_double),
+      field("cv_prior", &GptConfig::cv_prior, yaml_int),
       field("motion_scale", &GptConfig::motion_scale, yaml_motion_scale),
       field("batch_size", &GptConfig::batch_size, yaml_int),
       field("lr", &GptConfig::lr, yaml_double),
@@ -320,7 +323,9 @@ GptConfig gpt_config_from_json(const std::string& json, const std::string& sourc
   if (!j.is_object()) throw Error(source + ": config: expected a JSON object");
   GptConfig config;
   if (j.contains("preset") && j["preset"].is_string()) config.preset_name = j["preset"];
+  config.cv_prior = 0;  // checkpoints written before the field existed predict waypoints directly
   for (const auto& [name, field] : fields()) {
+    if (!j.contains(name) && name == "cv_prior") continue;
     if (!j.contains(name)) throw Error(source + ": config: " + name + ": missing");
     try {
       field.from_json(config, j[name]);
