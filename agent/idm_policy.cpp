@@ -53,9 +53,12 @@ double RoutePath::speed_limit_at(double s) const {
   return limits[i];
 }
 
-std::pair<double, double> RoutePath::project(const Vec2& p) const {
+std::pair<double, double> RoutePath::project(const Vec2& p, double s_min, double s_max) const {
   double best_d2 = std::numeric_limits<double>::infinity(), best_s = 0.0, best_lat = 0.0;
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+  // Segments are sorted by arc length: start at the first one that ends after s_min.
+  const auto first = std::upper_bound(arc.begin(), arc.end(), s_min);
+  const std::size_t start = first == arc.begin() ? 0 : static_cast<std::size_t>(first - arc.begin()) - 1;
+  for (std::size_t i = start; i + 1 < points.size() && arc[i] <= s_max; ++i) {
     const Vec2 a = points[i], d = points[i + 1] - a;
     const double len2 = d.squaredNorm();
     const double u = len2 > 1e-12 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
@@ -205,15 +208,21 @@ Decision IdmPolicy::decide(const PolicyInput& input) {
   Decision decision;
   const Frame& now = input.history->back();
   const Actor& ego = now.ego;
-  if (!have_path_ || path_.project(ego.pose.position()).second > 4.0) {
+  // The ego moves less than 20 m between decisions: search near where it was.
+  auto near = have_path_ ? path_.project(ego.pose.position(), last_s_ - 20.0, last_s_ + 60.0)
+                         : std::pair<double, double>{0.0, 1e9};
+  if (!have_path_ || std::abs(near.second) > 4.0) {
     path_ = build_route_path(*input.map, *input.ego_route, ego.pose);
     have_path_ = path_.points.size() >= 2;
+    if (have_path_) near = path_.project(ego.pose.position());
   }
   if (!have_path_) {
     decision.error = "idm: no route path near the ego";
     return decision;
   }
-  const double s0 = path_.project(ego.pose.position()).first;
+  const double s0 = near.first;
+  last_s_ = s0;
+  const double window_lo = s0 - 5.0, window_hi = s0 + params_.lookahead_m + 10.0;
 
   // 1. Leaders: the closest obstacle ahead along the path, as (gap to its rear, its speed along
   //    the path).
@@ -229,7 +238,7 @@ Decision IdmPolicy::decide(const PolicyInput& input) {
   for (const Actor& a : now.actors) {
     const double dist = (a.pose.position() - ego.pose.position()).norm();
     if (dist > params_.lookahead_m + 10.0) continue;
-    const auto [s, lat] = path_.project(a.pose.position());
+    const auto [s, lat] = path_.project(a.pose.position(), window_lo, window_hi);
     if (s <= s0) continue;
     const Vec2 tangent = (path_.point_at(s + 0.5) - path_.point_at(s - 0.5)).normalized();
     const double along = a.speed * a.pose.heading().dot(tangent);
@@ -242,7 +251,7 @@ Decision IdmPolicy::decide(const PolicyInput& input) {
     // stopped obstacle where it meets it.
     for (double tau = 0.5; tau <= params_.crossing_horizon_s; tau += 0.5) {
       const Vec2 future = a.pose.position() + tau * a.speed * a.pose.heading();
-      const auto [fs, flat] = path_.project(future);
+      const auto [fs, flat] = path_.project(future, window_lo, window_hi);
       if (fs > s0 && std::abs(flat) < reach) {
         consider(fs - 0.5 * a.width - 1.0, 0.0);
         break;

@@ -41,8 +41,9 @@ struct RoutePath {
   std::vector<double> limits;              // per point, m/s
   Vec2 point_at(double s) const;           // clamped to [0, length]
   double length() const { return arc.empty() ? 0.0 : arc.back(); }
-  // Arc length and lateral offset (positive left) of p's projection.
-  std::pair<double, double> project(const Vec2& p) const;
+  // Arc length and lateral offset (positive left) of p's projection, over the segments that
+  // overlap the arc range [s_min, s_max] (the whole path by default).
+  std::pair<double, double> project(const Vec2& p, double s_min = -1e300, double s_max = 1e300) const;
 };
 
 // Builds the centreline path of `route` (edge ids) starting from the lane closest to `start`.
@@ -64,6 +65,7 @@ class IdmPolicy final : public Policy {
   IdmParams params_;
   RoutePath path_;
   bool have_path_ = false;
+  double last_s_ = 0.0;  // m, the ego's arc position at the previous decision
 };
 
 }  // namespace bevsim::agent

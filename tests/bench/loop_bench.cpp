@@ -46,8 +46,10 @@ void BM_SumoStep(benchmark::State& state) {
   state.counters["actors"] = static_cast<double>(actors);
   state.SetLabel(snapshot ? "SUMO step + Frame snapshot" : "SUMO step alone");
 }
-BENCHMARK(BM_SumoStep)->Arg(0)->Arg(1)->Iterations(1500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SumoStep)->Arg(0)->Arg(1)->Iterations(250)->Unit(benchmark::kMicrosecond);
 
+// Every benchmark here steps the same 250 ticks from the same start, so the ratios compare
+// like with like (SUMO gets slower as the grid fills up).
 // One closed-loop tick with the idm policy, as the runner does it (rasterizer off): snapshot,
 // decide, plan (min-jerk), place the ego, step SUMO, score with Box2D. Compare with
 // BM_SumoStep/0 (DESIGN.md target: <= 1.3x).
