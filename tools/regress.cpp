@@ -78,13 +78,18 @@ Tolerance read_tolerance(const std::string& file, const YAML::Node& node, const 
   return t;
 }
 
+// Progress and time to collision get better as they grow; every other metric as it shrinks.
+bool higher_is_better_by_default(const std::string& key) {
+  return key.rfind("progress", 0) == 0 || key.rfind("min_ttc", 0) == 0;
+}
+
 }  // namespace
 
 Tolerance ToleranceTable::for_metric(const std::string& key) const {
   for (const auto& [pattern, tol] : rules)
     if (wildcard_match(pattern, key)) return tol;
   Tolerance t = default_tolerance;
-  t.higher_is_better = key.rfind("progress", 0) == 0;
+  t.higher_is_better = higher_is_better_by_default(key);
   return t;
 }
 
@@ -109,7 +114,7 @@ ToleranceTable load_tolerances(const std::string& path) {
       for (const auto& m : kv.second) {
         const std::string name = m.first.as<std::string>();
         Tolerance base = table.default_tolerance;
-        base.higher_is_better = name.rfind("progress", 0) == 0;
+        base.higher_is_better = higher_is_better_by_default(name);
         table.rules.emplace_back(name, read_tolerance(path, m.second, "metrics." + name, base));
       }
     } else {

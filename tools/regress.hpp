@@ -16,7 +16,7 @@ struct Tolerance {
 };
 
 // Per-metric tolerances. Patterns are metric keys with `*` wildcards (`CR@*`, `L2@full`); the
-// first matching rule wins, else `default_tolerance`. Metrics whose name is `progress` are
+// first matching rule wins, else `default_tolerance`. `progress` and `min_ttc` are
 // higher-is-better unless a rule says otherwise.
 struct ToleranceTable {
   Tolerance default_tolerance{0.05, 0.05, false};
