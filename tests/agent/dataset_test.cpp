@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/test_tmp.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -35,7 +37,7 @@ const std::string& network_path() {
 }
 
 std::string fresh_path(const std::string& name) {
-  const fs::path dir = fs::path(BEVSIM_TEST_TMP) / "dataset_test";
+  const fs::path dir = bevsim::test::test_tmp_dir("dataset_test");
   fs::create_directories(dir);
   const std::string path = (dir / (name + ".db")).string();
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path + suffix);

@@ -2,6 +2,8 @@
 // full recompute (inside the window and sliding), overfitting, checkpoints and their errors.
 #include <gtest/gtest.h>
 
+#include "tests/test_tmp.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -18,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string tmp_path(const std::string& name) {
-  const fs::path dir = fs::path(BEVSIM_TEST_TMP) / "gpt_test";
+  const fs::path dir = bevsim::test::test_tmp_dir("gpt_test");
   fs::create_directories(dir);
   return (dir / name).string();
 }

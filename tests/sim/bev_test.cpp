@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/test_tmp.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -483,9 +485,7 @@ TEST(BevInput, NonFiniteInputIsAnError) {
 // ---- pictures ----
 
 std::string tmp_dir() {
-  const std::string dir = std::string(BEVSIM_TEST_TMP) + "/bev";
-  std::filesystem::create_directories(dir);
-  return dir;
+  return bevsim::test::test_tmp_dir("bev").string();
 }
 
 TEST(BevPicture, ToRgbHighlightsTheEgoAndColoursClasses) {

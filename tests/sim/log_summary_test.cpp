@@ -1,6 +1,8 @@
 // `bevsim logs info`: scenario families and the summary of a log.
 #include <gtest/gtest.h>
 
+#include "tests/test_tmp.hpp"
+
 #include <filesystem>
 
 #include "sim/log.hpp"
@@ -40,7 +42,7 @@ void write_run(LogWriter& w, const std::string& scenario, int n,
 }
 
 TEST(LogSummary, CountsScenesHoursAndFramesPerFamily) {
-  const fs::path dir = fs::path(BEVSIM_TEST_TMP) / "log_summary_test";
+  const fs::path dir = bevsim::test::test_tmp_dir("log_summary_test");
   fs::create_directories(dir);
   const std::string path = (dir / "summary.db").string();
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path + suffix);

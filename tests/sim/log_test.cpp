@@ -1,6 +1,8 @@
 // Driving logs: round trip, append, atomicity under SIGKILL, network hash check, and refusal of
 // files that are not (this version of) a bevsim log.
 #include <gtest/gtest.h>
+
+#include "tests/test_tmp.hpp"
 #include <signal.h>
 #include <sqlite3.h>
 #include <sys/wait.h>
@@ -23,7 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string fresh_path(const std::string& name) {
-  const fs::path dir = fs::path(BEVSIM_TEST_TMP) / "log_test";
+  const fs::path dir = bevsim::test::test_tmp_dir("log_test");
   fs::create_directories(dir);
   const std::string path = (dir / (name + ".db")).string();
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path + suffix);
@@ -428,7 +430,7 @@ TEST(Log, RefusesBadFramesAndScenesWithoutStoringThem) {
 
 TEST(Log, CheckNetworkRefusesAChangedFile) {
   const std::string path = fresh_path("network");
-  const std::string net = (fs::path(BEVSIM_TEST_TMP) / "log_test" / "tiny.net.xml").string();
+  const std::string net = (bevsim::test::test_tmp_dir("log_test") / "tiny.net.xml").string();
   write_file_atomic(net, "<net version=\"1.9\"><edge id=\"e0\"/></net>\n");
   Recording r = make_recording(5, 2, 10);
   r.run.network_path = net;

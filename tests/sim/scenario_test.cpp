@@ -1,6 +1,8 @@
 // Scenario and suite YAML: a table of bad files, each with the message it must give.
 #include <gtest/gtest.h>
 
+#include "tests/test_tmp.hpp"
+
 #include <filesystem>
 #include <fstream>
 
@@ -15,7 +17,7 @@ const std::string kNet = std::string(BEVSIM_SOURCE_DIR) + "/scenarios/intersecti
 const std::string kTrips = std::string(BEVSIM_SOURCE_DIR) + "/scenarios/intersection/vehicles.trips.xml";
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::path(BEVSIM_TEST_TMP) / "scenario_test";
+  const fs::path dir = bevsim::test::test_tmp_dir("scenario_test");
   fs::create_directories(dir);
   const fs::path path = dir / name;
   std::ofstream(path) << text;
@@ -111,6 +113,8 @@ TEST(Suite, ExpandsScenariosTimesSeedsInOrder) {
 }
 
 TEST(Suite, GlobsAndErrors) {
+  write_temp("b.yaml", "name: b\nnetwork: " + kNet + "\nego:\n  id: v\n");
+  write_temp("a.yaml", "name: a\nnetwork: " + kNet + "\nego:\n  id: v\n");
   const Suite globbed = load_suite(write_temp("glob.yaml", "scenarios: ['[ab].yaml']\n"));
   EXPECT_EQ(globbed.items.size(), 2u);
   EXPECT_NE(error_of(write_temp("noglob.yaml", "scenarios: ['zz*.yaml']\n"), true).find("glob matches no file"),

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/test_tmp.hpp"
+
 namespace bevsim::test {
 
 // Runs `bevsim <args>` with stdout and stderr into `log`; returns the exit code (-1 on a signal).
@@ -14,9 +16,9 @@ inline int run_bevsim(const std::string& args, const std::string& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// A path under the build's test folder, BEVSIM_TEST_TMP/<group>/<name>, with its parent created.
+// A path in this test's scratch folder (tests/test_tmp.hpp), with its parent created.
 inline std::string test_path(const std::string& group, const std::string& name) {
-  const std::filesystem::path p = std::filesystem::path(BEVSIM_TEST_TMP) / group / name;
+  const std::filesystem::path p = test_tmp_dir(group) / name;
   std::filesystem::create_directories(p.parent_path());
   return p.string();
 }

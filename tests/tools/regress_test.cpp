@@ -1,6 +1,8 @@
 // Regression comparison, JUnit output and shard merging on hand-made results documents.
 #include <gtest/gtest.h>
 
+#include "tests/test_tmp.hpp"
+
 #include <unistd.h>
 
 #include <filesystem>
@@ -63,7 +65,7 @@ TEST(Regress, NewMissingAndFailedScenarios) {
 }
 
 TEST(Regress, ToleranceFileRulesAndErrors) {
-  const std::string dir = std::string(BEVSIM_TEST_TMP) + "/regress_test";
+  const std::string dir = bevsim::test::test_tmp_dir("regress_test").string();
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/tol.yaml") << "default: {abs: 0.5}\nmetrics:\n  \"CR@*\": {abs: 0}\n";
   const ToleranceTable t = load_tolerances(dir + "/tol.yaml");

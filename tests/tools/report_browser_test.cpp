@@ -2,6 +2,8 @@
 // paper table is in the DOM with the expected cells, and a screenshot shows it rendered.
 #include <gtest/gtest.h>
 
+#include "tests/test_tmp.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -30,7 +32,7 @@ std::string chromium_command(const std::string& profile, const std::string& args
 
 TEST(ReportBrowser, ChromiumLoadsThePageAndFindsTheTable) {
   ASSERT_TRUE(fs::exists(kChromium)) << kChromium << " is missing: run tools/install-deps.sh (it installs chromium)";
-  const fs::path dir = fs::path(BEVSIM_TEST_TMP) / "report_browser";
+  const fs::path dir = bevsim::test::test_tmp_dir("report_browser");
   fs::remove_all(dir);
   fs::create_directories(dir);
   bevsim::tools::ReportOptions options;

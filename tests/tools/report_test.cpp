@@ -2,6 +2,8 @@
 // scenarios): the paper table's values and bold cells, the CSVs, the pages, pictures and errors.
 #include <gtest/gtest.h>
 
+#include "tests/test_tmp.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -20,7 +22,7 @@ const std::string kIdm = kFixtures + "/idm/results.json";
 const std::string kCv = kFixtures + "/cv/results.json";
 
 std::string tmp(const std::string& name) {
-  const fs::path p = fs::path(BEVSIM_TEST_TMP) / "report" / name;
+  const fs::path p = bevsim::test::test_tmp_dir("report") / name;
   fs::remove_all(p);
   fs::create_directories(p.parent_path());
   return p.string();
