@@ -148,12 +148,8 @@ int eval_command(const EvalArgs& args) {
   config.stride = args.stride;
   config.val_fraction = args.val_fraction;
   config.val_families = args.val_families;
-  std::vector<std::string> logs;
-  for (std::size_t start = 0; start <= args.data.size();) {
-    const std::size_t comma = std::min(args.data.find(',', start), args.data.size());
-    if (comma > start) logs.push_back(args.data.substr(start, comma - start));
-    start = comma + 1;
-  }
+  const std::vector<std::string> logs = split_commas(args.data);
+  if (logs.empty()) throw Error("--data: give one or more log databases, separated by commas");
   const agent::Dataset dataset = agent::Dataset::open(logs, config);
   std::vector<agent::SampleRef> refs;
   for (agent::Split split : {agent::Split::train, agent::Split::val})

@@ -10,6 +10,7 @@
 #include "agent/gpt.hpp"
 #include "sim/error.hpp"
 #include "tools/command.hpp"
+#include "tools/common.hpp"
 
 namespace bevsim::tools {
 namespace {
@@ -34,15 +35,6 @@ struct TrainArgs {
   bool resume = false;
   std::string export_path;
 };
-
-std::vector<std::string> split_commas(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 // The rest of step `step`'s epoch: an epoch is floor(n / batch) whole batches of a shuffle seeded
 // by (seed + epoch). The order is a pure function of the seed and the step, so a resumed run sees

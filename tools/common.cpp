@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -123,6 +124,17 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const std::str
   write_file_atomic(dir + "/run.json", dump_json(run));
   std::printf("wrote %s (%zu scenarios, %d failed)\n", results_path.c_str(), results.size(), failed);
   return failed;
+}
+
+std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t comma = std::min(s.find(',', start), s.size());
+    if (comma > start) out.push_back(s.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return out;
 }
 
 std::string markup_escape(const std::string& s) {

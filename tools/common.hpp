@@ -35,6 +35,9 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const std::str
                       const std::vector<ScenarioResult>& results, const std::string& command,
                       const std::string& policy_spec, std::chrono::steady_clock::time_point wall_start);
 
+// "a.db,b.db" -> {"a.db", "b.db"} (empty items dropped), for options that take several files.
+std::vector<std::string> split_commas(const std::string& s);
+
 // Escapes &, <, >, " and ' for HTML and XML text and attribute values.
 std::string markup_escape(const std::string& s);
 
