@@ -1,25 +1,21 @@
-# bevsim_agent: policies that need no torch (expert replay, constant velocity, IDM) and the
-# dataset reader. bevsim_agent_gpt: everything that includes libtorch (gpt*.cpp, train*.cpp,
-# torch*.cpp), kept to few translation units because each costs ~20 s to compile.
-set(agent_dir ${CMAKE_CURRENT_SOURCE_DIR})
-file(GLOB agent_all CONFIGURE_DEPENDS ${agent_dir}/*.cpp)
-file(GLOB agent_gpt CONFIGURE_DEPENDS ${agent_dir}/gpt*.cpp ${agent_dir}/train*.cpp ${agent_dir}/torch*.cpp)
-set(agent_plain ${agent_all})
-list(REMOVE_ITEM agent_plain ${agent_gpt} "")
-
+# bevsim_agent: the policies and the dataset, in two libraries so that torch stays in as few
+# translation units as possible (each costs ~20 s to compile):
+#   bevsim_agent_plain  expert replay, constant velocity, IDM, the dataset, the GPT's config and
+#                       checkpoint container (no torch)
+#   bevsim_agent_gpt    the network (gpt_net.hpp) in gpt_model.cpp and gpt_trainer.cpp, and the
+#                       GPT policy; the only code that includes libtorch
 add_library(bevsim_agent INTERFACE)
-if(agent_plain)
-  add_library(bevsim_agent_plain STATIC ${agent_plain})
-  target_link_libraries(bevsim_agent_plain PUBLIC bevsim_sim PRIVATE bevsim_options)
-  target_link_libraries(bevsim_agent INTERFACE bevsim_agent_plain)
-endif()
-if(agent_gpt AND BEVSIM_WITH_TORCH)
-  add_library(bevsim_agent_gpt STATIC ${agent_gpt})
-  target_link_libraries(bevsim_agent_gpt PUBLIC bevsim_sim ${TORCH_LIBRARIES} PRIVATE bevsim_options)
-  target_link_libraries(bevsim_agent_gpt PRIVATE yaml-cpp nlohmann_json::nlohmann_json)  # gpt_config.cpp
-  if(TARGET bevsim_agent_plain)
-    target_link_libraries(bevsim_agent_gpt PUBLIC bevsim_agent_plain)
-  endif()
+
+add_library(bevsim_agent_plain STATIC
+  baselines.cpp idm_policy.cpp dataset.cpp gpt_config.cpp checkpoint.cpp)
+target_link_libraries(bevsim_agent_plain PUBLIC bevsim_sim
+  PRIVATE bevsim_options yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(bevsim_agent INTERFACE bevsim_agent_plain)
+
+if(BEVSIM_WITH_TORCH)
+  add_library(bevsim_agent_gpt STATIC gpt_model.cpp gpt_trainer.cpp gpt_policy.cpp)
+  target_link_libraries(bevsim_agent_gpt PUBLIC bevsim_agent_plain ${TORCH_LIBRARIES}
+    PRIVATE bevsim_options)
   target_link_libraries(bevsim_agent INTERFACE bevsim_agent_gpt)
   target_compile_definitions(bevsim_agent INTERFACE BEVSIM_HAVE_GPT=1)
 endif()

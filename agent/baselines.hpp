@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "sim/policy.hpp"
+#include "sim/world/policy.hpp"
 
 namespace bevsim::agent {
 

@@ -9,10 +9,10 @@
 #include <utility>
 
 #include "agent/baselines.hpp"
-#include "sim/error.hpp"
-#include "sim/io.hpp"
-#include "sim/policy.hpp"
-#include "sim/sumo_world.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
+#include "sim/world/policy.hpp"
+#include "sim/sumo/sumo_world.hpp"
 
 namespace bevsim::agent {
 

@@ -40,9 +40,9 @@
 #include <vector>
 
 #include "agent/gpt.hpp"
-#include "sim/bev.hpp"
-#include "sim/log.hpp"
-#include "sim/world.hpp"
+#include "sim/bev/rasterizer.hpp"
+#include "sim/log/log.hpp"
+#include "sim/world/world.hpp"
 
 namespace bevsim::agent {
 

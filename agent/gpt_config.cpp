@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "agent/gpt.hpp"
-#include "sim/error.hpp"
-#include "sim/io.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
 
 namespace bevsim::agent {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "agent/dataset.hpp"
-#include "sim/io.hpp"
+#include "sim/world/io.hpp"
 
 namespace bevsim::agent {
 

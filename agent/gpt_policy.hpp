@@ -11,8 +11,8 @@
 #include <string>
 
 #include "agent/gpt.hpp"
-#include "sim/bev.hpp"
-#include "sim/policy.hpp"
+#include "sim/bev/rasterizer.hpp"
+#include "sim/world/policy.hpp"
 
 namespace bevsim::agent {
 

@@ -6,7 +6,7 @@
 #include <map>
 #include <set>
 
-#include "sim/error.hpp"
+#include "sim/world/error.hpp"
 
 namespace bevsim::agent {
 

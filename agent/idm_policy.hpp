@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/policy.hpp"
+#include "sim/world/policy.hpp"
 
 namespace bevsim::agent {
 

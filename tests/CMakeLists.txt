@@ -1,63 +1,78 @@
 include(GoogleTest)
 
-# tests/<module>/<name>_test.cpp becomes one executable, so that a failing build of one
-# module's tests never hides another's. Which library a test links follows from its folder
-# and, for sim/ and agent/, from the file's prefix (see sim/CMakeLists.txt).
-function(bevsim_library_for_test module name out)
-  set(lib bevsim_${module})
-  if(module STREQUAL "sim")
-    set(lib bevsim_sim_core)
-    foreach(part bev score log loop)
-      if(name MATCHES "^${part}" AND TARGET bevsim_sim_${part})
-        set(lib bevsim_sim_${part})
-      endif()
-    endforeach()
-    if(name MATCHES "^metrics" AND TARGET bevsim_sim_score)
-      set(lib bevsim_sim_score)
-    endif()
-  elseif(module STREQUAL "agent")
-    if(name MATCHES "^(gpt|train|torch)" AND NOT TARGET bevsim_agent_gpt)
-      set(lib "")
-    elseif(NOT name MATCHES "^(gpt|train|torch)" AND TARGET bevsim_agent_plain)
-      set(lib bevsim_agent_plain)
-    endif()
-  elseif(module STREQUAL "tools")
-    set(lib bevsim_tools)
-  endif()
-  set(${out} ${lib} PARENT_SCOPE)
-endfunction()
+# Tests mirror the source tree: tests/<module>/[<component>/]<name>_test.cpp tests the code in
+# <module>/[<component>/]. Each file is one executable, so that a failing build of one module's
+# tests never hides another's, and links the library of the code it tests (plus what it names).
 
+# Test support: scratch folders, the bevsim binary's path, and the synthetic scenes.
 add_library(bevsim_test_support INTERFACE)
 target_compile_definitions(bevsim_test_support INTERFACE
   BEVSIM_BINARY="$<TARGET_FILE:bevsim>"
   BEVSIM_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
 target_link_libraries(bevsim_test_support INTERFACE bevsim_options)
 
-foreach(module planner sim agent tools)
-  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
-  foreach(src ${test_sources})
-    get_filename_component(name ${src} NAME_WE)
-    bevsim_library_for_test(${module} ${name} lib)
-    if(NOT lib)
-      continue()  # e.g. GPT tests in a build without libtorch
-    endif()
-    set(target test_${module}_${name})
-    add_executable(${target} ${src})
-    target_link_libraries(${target} PRIVATE ${lib} bevsim_test_support GTest::gtest GTest::gmock GTest::gtest_main)
-    if(module STREQUAL "tools")
-      add_dependencies(${target} bevsim)
-    endif()
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 TEST_PREFIX "${module}." PROPERTIES TIMEOUT 600)
-  endforeach()
+add_library(bevsim_test_scenes STATIC support/demo_intersection.cpp)
+target_link_libraries(bevsim_test_scenes PUBLIC bevsim_sim_world PRIVATE bevsim_options)
+
+# bevsim_test(<dir>/<name> LIBS <libraries>): tests/<dir>/<name>.cpp as test_<dir>_<name>.
+function(bevsim_test path)
+  cmake_parse_arguments(arg "" "" "LIBS" ${ARGN})
+  string(REPLACE "/" "_" target "test_${path}")
+  get_filename_component(dir ${path} DIRECTORY)
+  string(REPLACE "/" "." prefix "${dir}")
+  add_executable(${target} ${path}.cpp)
+  target_link_libraries(${target} PRIVATE ${arg_LIBS} bevsim_test_support
+                        GTest::gtest GTest::gmock GTest::gtest_main)
+  if(path MATCHES "^tools/")
+    add_dependencies(${target} bevsim)
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 TEST_PREFIX "${prefix}."
+                       PROPERTIES TIMEOUT 600)
+endfunction()
+
+bevsim_test(planner/banded_test LIBS bevsim_planner)
+bevsim_test(planner/min_jerk_test LIBS bevsim_planner)
+bevsim_test(planner/planner_test LIBS bevsim_planner)
+bevsim_test(planner/trajectory_test LIBS bevsim_planner)
+
+bevsim_test(sim/world/world_test LIBS bevsim_sim_world)
+bevsim_test(sim/world/events_test LIBS bevsim_sim_world)
+bevsim_test(sim/world/scenario_test LIBS bevsim_sim_world)
+bevsim_test(sim/sumo/conventions_test LIBS bevsim_sim_sumo)
+bevsim_test(sim/sumo/sumo_world_test LIBS bevsim_sim_sumo)
+bevsim_test(sim/bev/rasterizer_test LIBS bevsim_sim_bev bevsim_test_scenes)
+bevsim_test(sim/bev/rasterizer_scenario_test LIBS bevsim_sim_bev bevsim_sim_sumo)
+bevsim_test(sim/score/scorer_test LIBS bevsim_sim_score)
+bevsim_test(sim/score/metrics_test LIBS bevsim_sim_score)
+bevsim_test(sim/log/log_test LIBS bevsim_sim_log SQLite::SQLite3)
+bevsim_test(sim/log/summary_test LIBS bevsim_sim_log)
+
+bevsim_test(agent/dataset_test LIBS bevsim_agent_plain)
+bevsim_test(agent/gpt_config_test LIBS bevsim_agent_plain)
+if(TARGET bevsim_agent_gpt)
+  bevsim_test(agent/gpt_test LIBS bevsim_agent_gpt)
+  bevsim_test(agent/gpt_paper_test LIBS bevsim_agent_gpt)
+endif()
+
+foreach(name cli_run_test cli_tools_test closed_loop_cli_test mpi_cli_test regress_test
+             report_browser_test report_cli_test report_test)
+  bevsim_test(tools/${name} LIBS bevsim_tools)
 endforeach()
 
-# Benchmarks: tests/bench/<name>_bench.cpp, one executable each (run by hand, never timed in tests).
-file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
-foreach(src ${bench_sources})
-  get_filename_component(name ${src} NAME_WE)
-  if(name MATCHES "^gpt" AND NOT TARGET bevsim_agent_gpt)
+# The component rules of docs/DESIGN.md: the tree passes them, and a planted violation fails.
+add_test(NAME layout.component_rules
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-components.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME layout.component_rules_catch_a_violation
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/layout/planted_violation_test.sh
+                 ${PROJECT_SOURCE_DIR})
+
+# Benchmarks: tests/bench/<name>_bench.cpp, one executable each (run by hand, never timed in
+# tests).
+foreach(name bev_bench dataset_bench log_bench loop_bench planner_bench score_bench gpt_bench)
+  if(name STREQUAL "gpt_bench" AND NOT TARGET bevsim_agent_gpt)
     continue()
   endif()
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE bevsim_agent bevsim_sim bevsim_test_support benchmark::benchmark_main)
+  add_executable(${name} bench/${name}.cpp)
+  target_link_libraries(${name} PRIVATE bevsim_agent bevsim_sim bevsim_test_support
+                        bevsim_test_scenes benchmark::benchmark_main)
 endforeach()

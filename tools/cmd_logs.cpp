@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "sim/log.hpp"
+#include "sim/log/log.hpp"
 #include "tools/command.hpp"
 
 namespace bevsim::tools {

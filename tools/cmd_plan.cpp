@@ -14,8 +14,8 @@
 #include <string>
 
 #include "planner/planner.hpp"
-#include "sim/error.hpp"
-#include "sim/io.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
 #include "tools/command.hpp"
 
 namespace bevsim::tools {

@@ -2,7 +2,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "sim/error.hpp"
+#include "sim/world/error.hpp"
 #include "tools/command.hpp"
 #include "tools/record.hpp"
 #include "tools/workers.hpp"

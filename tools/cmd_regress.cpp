@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "sim/error.hpp"
-#include "sim/io.hpp"
-#include "sim/loop.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
+#include "sim/loop/runner.hpp"
 #include "tools/command.hpp"
 #include "tools/common.hpp"
 #include "tools/mpi.hpp"

@@ -5,10 +5,10 @@
 #include <memory>
 #include <opencv2/videoio.hpp>
 
-#include "sim/bev.hpp"
-#include "sim/error.hpp"
-#include "sim/loop.hpp"
-#include "sim/scenario.hpp"
+#include "sim/bev/rasterizer.hpp"
+#include "sim/world/error.hpp"
+#include "sim/loop/runner.hpp"
+#include "sim/world/scenario.hpp"
 #include "tools/command.hpp"
 
 namespace bevsim::tools {

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "tools/command.hpp"
-#include "tools/report.hpp"
+#include "tools/report/report.hpp"
 
 namespace bevsim::tools {
 namespace {

@@ -2,8 +2,8 @@
 #include <chrono>
 #include <cstdio>
 
-#include "sim/io.hpp"
-#include "sim/loop.hpp"
+#include "sim/world/io.hpp"
+#include "sim/loop/runner.hpp"
 #include "tools/command.hpp"
 #include "tools/common.hpp"
 #include "tools/workers.hpp"

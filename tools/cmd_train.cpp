@@ -8,7 +8,7 @@
 
 #include "agent/dataset.hpp"
 #include "agent/gpt.hpp"
-#include "sim/error.hpp"
+#include "sim/world/error.hpp"
 #include "tools/command.hpp"
 #include "tools/common.hpp"
 

@@ -14,9 +14,9 @@
 #ifdef BEVSIM_HAVE_GPT
 #include "agent/gpt_policy.hpp"
 #endif
-#include "sim/error.hpp"
-#include "sim/io.hpp"
-#include "sim/metrics.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
+#include "sim/score/metrics.hpp"
 
 namespace bevsim::tools {
 

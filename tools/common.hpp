@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/loop.hpp"
-#include "sim/policy.hpp"
-#include "sim/results.hpp"
-#include "sim/scenario.hpp"
+#include "sim/loop/runner.hpp"
+#include "sim/world/policy.hpp"
+#include "sim/world/results.hpp"
+#include "sim/world/scenario.hpp"
 #include "tools/workers.hpp"
 
 namespace bevsim::tools {

@@ -5,7 +5,7 @@
 #include <map>
 #include <memory>
 
-#include "sim/error.hpp"
+#include "sim/world/error.hpp"
 #include "tools/command.hpp"
 
 namespace bevsim::tools {

@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "sim/error.hpp"
+#include "sim/world/error.hpp"
 
 #ifdef BEVSIM_WITH_MPI
 #include <mpi.h>

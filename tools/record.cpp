@@ -2,8 +2,8 @@
 
 #include <map>
 
-#include "sim/io.hpp"
-#include "sim/loop.hpp"
+#include "sim/world/io.hpp"
+#include "sim/loop/runner.hpp"
 
 namespace bevsim::tools {
 

@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "sim/log.hpp"
-#include "sim/scenario.hpp"
+#include "sim/log/log.hpp"
+#include "sim/world/scenario.hpp"
 
 namespace bevsim::tools {
 

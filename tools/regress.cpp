@@ -8,8 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "sim/error.hpp"
-#include "sim/results.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/results.hpp"
 #include "tools/common.hpp"
 
 namespace bevsim::tools {

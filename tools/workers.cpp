@@ -12,8 +12,8 @@
 #include <map>
 #include <thread>
 
-#include "sim/error.hpp"
-#include "sim/io.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
 
 namespace bevsim::tools {
 namespace {

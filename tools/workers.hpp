@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/results.hpp"
-#include "sim/scenario.hpp"
+#include "sim/world/results.hpp"
+#include "sim/world/scenario.hpp"
 
 namespace bevsim::tools {
 

@@ -4,7 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tests/test_tmp.hpp"
+#include "tests/support/test_tmp.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,10 +15,10 @@
 #include <tuple>
 
 #include "agent/dataset.hpp"
-#include "sim/error.hpp"
-#include "sim/io.hpp"
-#include "sim/log.hpp"
-#include "sim/sumo_world.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
+#include "sim/log/log.hpp"
+#include "sim/sumo/sumo_world.hpp"
 
 namespace bevsim::agent {
 namespace {

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "agent/gpt.hpp"
-#include "sim/error.hpp"
+#include "sim/world/error.hpp"
 
 namespace bevsim::agent {
 namespace {

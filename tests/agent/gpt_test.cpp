@@ -2,7 +2,7 @@
 // full recompute (inside the window and sliding), overfitting, checkpoints and their errors.
 #include <gtest/gtest.h>
 
-#include "tests/test_tmp.hpp"
+#include "tests/support/test_tmp.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -11,8 +11,8 @@
 #include <random>
 
 #include "agent/gpt.hpp"
-#include "sim/error.hpp"
-#include "sim/io.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
 
 namespace bevsim::agent {
 namespace {

@@ -23,9 +23,10 @@
 #include <cstdlib>
 #include <memory>
 
-#include "sim/bev.hpp"
-#include "sim/loop.hpp"
-#include "sim/scenario.hpp"
+#include "sim/bev/rasterizer.hpp"
+#include "tests/support/demo_intersection.hpp"
+#include "sim/loop/runner.hpp"
+#include "sim/world/scenario.hpp"
 
 namespace {
 

@@ -15,10 +15,10 @@
 #include <string>
 
 #include "agent/dataset.hpp"
-#include "sim/io.hpp"
-#include "sim/log.hpp"
-#include "sim/loop.hpp"
-#include "sim/scenario.hpp"
+#include "sim/world/io.hpp"
+#include "sim/log/log.hpp"
+#include "sim/loop/runner.hpp"
+#include "sim/world/scenario.hpp"
 
 namespace bevsim::agent {
 namespace {

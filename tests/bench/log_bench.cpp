@@ -11,7 +11,7 @@
 #include <random>
 #include <string>
 
-#include "sim/log.hpp"
+#include "sim/log/log.hpp"
 
 namespace bevsim {
 namespace {

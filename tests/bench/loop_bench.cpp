@@ -9,10 +9,10 @@
 
 #include "agent/idm_policy.hpp"
 #include "planner/planner.hpp"
-#include "sim/loop.hpp"
-#include "sim/scenario.hpp"
-#include "sim/score.hpp"
-#include "sim/sumo_world.hpp"
+#include "sim/loop/runner.hpp"
+#include "sim/world/scenario.hpp"
+#include "sim/score/scorer.hpp"
+#include "sim/sumo/sumo_world.hpp"
 
 namespace bevsim {
 namespace {

@@ -11,7 +11,7 @@
 #include <memory>
 #include <random>
 
-#include "sim/score.hpp"
+#include "sim/score/scorer.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "tests/test_tmp.hpp"
+#include "tests/support/test_tmp.hpp"
 
 namespace bevsim::test {
 
@@ -16,7 +16,7 @@ inline int run_bevsim(const std::string& args, const std::string& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// A path in this test's scratch folder (tests/test_tmp.hpp), with its parent created.
+// A path in this test's scratch folder (tests/support/test_tmp.hpp), with its parent created.
 inline std::string test_path(const std::string& group, const std::string& name) {
   const std::filesystem::path p = test_tmp_dir(group) / name;
   std::filesystem::create_directories(p.parent_path());

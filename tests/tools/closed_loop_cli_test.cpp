@@ -7,7 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "sim/io.hpp"
+#include "sim/world/io.hpp"
 #include "tests/tools/cli_support.hpp"
 
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 
-#include "sim/io.hpp"
+#include "sim/world/io.hpp"
 #include "tests/tools/cli_support.hpp"
 
 namespace {

@@ -1,14 +1,14 @@
 // Regression comparison, JUnit output and shard merging on hand-made results documents.
 #include <gtest/gtest.h>
 
-#include "tests/test_tmp.hpp"
+#include "tests/support/test_tmp.hpp"
 
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "sim/error.hpp"
+#include "sim/world/error.hpp"
 #include "tools/regress.hpp"
 #include "tools/workers.hpp"
 

@@ -2,14 +2,14 @@
 // paper table is in the DOM with the expected cells, and a screenshot shows it rendered.
 #include <gtest/gtest.h>
 
-#include "tests/test_tmp.hpp"
+#include "tests/support/test_tmp.hpp"
 
 #include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "sim/io.hpp"
-#include "tools/report.hpp"
+#include "sim/world/io.hpp"
+#include "tools/report/report.hpp"
 
 namespace {
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "sim/io.hpp"
+#include "sim/world/io.hpp"
 #include "tests/tools/cli_support.hpp"
 
 namespace {

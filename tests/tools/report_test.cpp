@@ -2,16 +2,16 @@
 // scenarios): the paper table's values and bold cells, the CSVs, the pages, pictures and errors.
 #include <gtest/gtest.h>
 
-#include "tests/test_tmp.hpp"
+#include "tests/support/test_tmp.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "sim/error.hpp"
-#include "sim/io.hpp"
-#include "tools/report.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
+#include "tools/report/report.hpp"
 
 namespace {
 namespace fs = std::filesystem;

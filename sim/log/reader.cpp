@@ -1,0 +1,268 @@
+// LogReader and FrameCursor: scenes and their frames read back from a log, checked as they
+// are read (a missing frame, an out-of-range kind or a foreign file is an error naming it).
+#include <cstring>
+#include <filesystem>
+
+#include "sim/log/log.hpp"
+#include "sim/log/sqlite.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
+
+namespace bevsim {
+
+using namespace log_detail;
+
+struct LogReader::Impl {
+  std::shared_ptr<Connection> c;
+  std::string bevsim_version;
+  std::string created_at;
+};
+
+namespace {
+
+constexpr const char* kSceneQuery =
+    "SELECT s.id, s.run_id, r.scenario, r.seed, r.network_path, r.network_hash, r.dt, "
+    "s.duration, s.frame_count, s.ego_id, s.first_frame, s.last_frame, r.first_frame_id "
+    "FROM scene s JOIN run r ON r.id = s.run_id";
+
+// Fills `m` from a row of kSceneQuery and returns the scene's first frame id.
+std::int64_t scene_from_row(sqlite3_stmt* s, SceneMeta& m) {
+  m.id = sqlite3_column_int64(s, 0);
+  m.run_id = sqlite3_column_int64(s, 1);
+  m.scenario = column_text(s, 2);
+  m.seed = sqlite3_column_int64(s, 3);
+  m.network_path = column_text(s, 4);
+  m.network_hash = column_text(s, 5);
+  m.dt = sqlite3_column_double(s, 6);
+  m.duration_s = sqlite3_column_double(s, 7);
+  m.frame_count = sqlite3_column_int64(s, 8);
+  m.ego_id = column_text(s, 9);
+  m.first_frame = sqlite3_column_int64(s, 10);
+  m.last_frame = sqlite3_column_int64(s, 11);
+  return sqlite3_column_int64(s, 12) + m.first_frame;
+}
+
+}  // namespace
+
+struct FrameCursor::Impl {
+  std::shared_ptr<Connection> c;  // first: outlives the statements
+  Stmt frames, actors, signals;
+  std::int64_t scene_id = 0;
+  std::string ego_id;
+  double t0 = 0.0;             // s, run-clock t of the scene's first frame
+  std::int64_t next_id = 0;    // frame id of the next frame to return
+  std::int64_t end_id = 0;     // one past the last frame id
+  int actor_rc = SQLITE_DONE;  // result of the last step of `actors` (a row pending or done)
+  int signal_rc = SQLITE_DONE;
+
+  [[noreturn]] void corrupt(const std::string& what) const {
+    throw Error(c->path + ": corrupt log: scene " + std::to_string(scene_id) + ": " + what);
+  }
+  int step(const Stmt& s) const {
+    const int rc = sqlite3_step(s.get());
+    if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+      c->fail("cannot read scene " + std::to_string(scene_id));
+    return rc;
+  }
+};
+
+FrameCursor::FrameCursor(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+FrameCursor::FrameCursor(FrameCursor&&) noexcept = default;
+FrameCursor& FrameCursor::operator=(FrameCursor&&) noexcept = default;
+FrameCursor::~FrameCursor() = default;
+
+std::int64_t FrameCursor::remaining() const { return impl_->end_id - impl_->next_id; }
+
+bool FrameCursor::next(Frame& out) {
+  Impl& k = *impl_;
+  if (k.next_id >= k.end_id) return false;
+  const std::int64_t id = k.next_id;
+  if (k.step(k.frames) != SQLITE_ROW || sqlite3_column_int64(k.frames.get(), 0) != id)
+    k.corrupt("frame id " + std::to_string(id) + " is missing");
+  out.t = sqlite3_column_double(k.frames.get(), 1) - k.t0;
+
+  // The actor and signal queries run over the whole range in primary-key order; each call
+  // consumes the rows of one frame id. Elements of `out` are overwritten in place so that their
+  // strings keep their capacity from frame to frame.
+  bool have_ego = false;
+  std::size_t n_actors = 0;
+  sqlite3_stmt* a = k.actors.get();
+  while (k.actor_rc == SQLITE_ROW) {
+    const std::int64_t fid = sqlite3_column_int64(a, 0);
+    if (fid < id) k.corrupt("actor rows out of order");
+    if (fid > id) break;
+    const auto* id_text = reinterpret_cast<const char*>(sqlite3_column_text(a, 1));
+    const auto id_len = static_cast<std::size_t>(sqlite3_column_bytes(a, 1));
+    const bool is_ego =
+        id_text && k.ego_id.size() == id_len && std::memcmp(k.ego_id.data(), id_text, id_len) == 0;
+    Actor* dst;
+    if (is_ego) {
+      dst = &out.ego;
+      have_ego = true;
+    } else {
+      if (n_actors == out.actors.size()) out.actors.emplace_back();
+      dst = &out.actors[n_actors++];
+    }
+    dst->id.assign(id_text ? id_text : "", id_len);
+    const std::int64_t kind = sqlite3_column_int64(a, 2);
+    if (kind < 0 || kind > static_cast<std::int64_t>(ActorKind::cyclist))
+      k.corrupt("actor '" + dst->id + "' has kind " + std::to_string(kind));
+    dst->kind = static_cast<ActorKind>(kind);
+    dst->pose.x = sqlite3_column_double(a, 3);
+    dst->pose.y = sqlite3_column_double(a, 4);
+    dst->pose.yaw = sqlite3_column_double(a, 5);
+    dst->speed = sqlite3_column_double(a, 6);
+    dst->accel = sqlite3_column_double(a, 7);
+    dst->length = sqlite3_column_double(a, 8);
+    dst->width = sqlite3_column_double(a, 9);
+    k.actor_rc = k.step(k.actors);
+  }
+  out.actors.resize(n_actors);
+  if (!have_ego) k.corrupt("ego '" + k.ego_id + "' is missing from frame id " + std::to_string(id));
+
+  std::size_t n_signals = 0;
+  sqlite3_stmt* s = k.signals.get();
+  while (k.signal_rc == SQLITE_ROW) {
+    const std::int64_t fid = sqlite3_column_int64(s, 0);
+    if (fid < id) k.corrupt("signal rows out of order");
+    if (fid > id) break;
+    if (n_signals == out.signals.size()) out.signals.emplace_back();
+    SignalState& dst = out.signals[n_signals++];
+    const auto* lane = reinterpret_cast<const char*>(sqlite3_column_text(s, 1));
+    dst.lane_id.assign(lane ? lane : "", static_cast<std::size_t>(sqlite3_column_bytes(s, 1)));
+    const std::int64_t state = sqlite3_column_int64(s, 2);
+    if (state < 0 || state > static_cast<std::int64_t>(SignalColor::green))
+      k.corrupt("signal of lane '" + dst.lane_id + "' has state " + std::to_string(state));
+    dst.color = static_cast<SignalColor>(state);
+    k.signal_rc = k.step(k.signals);
+  }
+  out.signals.resize(n_signals);
+  ++k.next_id;
+  return true;
+}
+
+LogReader::LogReader(std::shared_ptr<Impl> impl) : impl_(std::move(impl)) {}
+LogReader::LogReader(LogReader&&) noexcept = default;
+LogReader& LogReader::operator=(LogReader&&) noexcept = default;
+LogReader::~LogReader() = default;
+
+LogReader LogReader::open(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error(path + ": cannot open log: no such file");
+  if (!fs::is_regular_file(path, ec)) throw Error(path + ": cannot open log: not a regular file");
+  check_sqlite_header(path);
+  auto impl = std::make_shared<Impl>();
+  impl->c = open_connection(path, SQLITE_OPEN_READONLY);
+  const auto meta = read_meta(*impl->c);
+  const auto get = [&](const char* key) {
+    const auto it = meta.find(key);
+    return it == meta.end() ? std::string() : it->second;
+  };
+  impl->bevsim_version = get("bevsim_version");
+  impl->created_at = get("created_at");
+  // Preparing the queries checks that every table and column is there.
+  Stmt(*impl->c, kSceneQuery);
+  Stmt(*impl->c, "SELECT id, t FROM frame");
+  Stmt(*impl->c,
+       "SELECT frame_id, actor_id, kind, x, y, yaw, speed, accel, length, width "
+       "FROM actor_state");
+  Stmt(*impl->c, "SELECT frame_id, lane_id, state FROM signal_state");
+  return LogReader(std::move(impl));
+}
+
+std::vector<SceneMeta> LogReader::scenes() const {
+  const Connection& c = *impl_->c;
+  Stmt q(c, (std::string(kSceneQuery) + " ORDER BY s.id").c_str());
+  std::vector<SceneMeta> out;
+  int rc;
+  while ((rc = sqlite3_step(q.get())) == SQLITE_ROW) {
+    out.emplace_back();
+    scene_from_row(q.get(), out.back());
+  }
+  if (rc != SQLITE_DONE) c.fail("cannot list scenes");
+  return out;
+}
+
+SceneMeta LogReader::scene(std::int64_t scene_id) const {
+  const Connection& c = *impl_->c;
+  Stmt q(c, (std::string(kSceneQuery) + " WHERE s.id = ?1").c_str());
+  q.integer(1, scene_id);
+  SceneMeta m;
+  const int rc = sqlite3_step(q.get());
+  if (rc == SQLITE_DONE) throw Error(c.path + ": no scene with id " + std::to_string(scene_id));
+  if (rc != SQLITE_ROW) c.fail("cannot read scene " + std::to_string(scene_id));
+  scene_from_row(q.get(), m);
+  return m;
+}
+
+FrameCursor LogReader::frames(std::int64_t scene_id, std::int64_t offset,
+                              std::int64_t count) const {
+  const Connection& c = *impl_->c;
+  SceneMeta m;
+  std::int64_t first_id;
+  {
+    Stmt q(c, (std::string(kSceneQuery) + " WHERE s.id = ?1").c_str());
+    q.integer(1, scene_id);
+    const int rc = sqlite3_step(q.get());
+    if (rc == SQLITE_DONE) throw Error(c.path + ": no scene with id " + std::to_string(scene_id));
+    if (rc != SQLITE_ROW) c.fail("cannot read scene " + std::to_string(scene_id));
+    first_id = scene_from_row(q.get(), m);
+  }
+  if (count < 0) count = m.frame_count - offset;
+  if (offset < 0 || count < 0 || offset + count > m.frame_count)
+    throw Error(c.path + ": scene " + std::to_string(scene_id) + ": frames [" +
+                std::to_string(offset) + ", " + std::to_string(offset + count) +
+                ") are not inside its " + std::to_string(m.frame_count) + " frames");
+
+  auto k = std::make_unique<FrameCursor::Impl>();
+  k->c = impl_->c;
+  k->scene_id = scene_id;
+  k->ego_id = m.ego_id;
+  k->next_id = first_id + offset;
+  k->end_id = first_id + offset + count;
+  {
+    Stmt t0(c, "SELECT t FROM frame WHERE id = ?1");
+    t0.integer(1, first_id);
+    if (sqlite3_step(t0.get()) != SQLITE_ROW) k->corrupt("its first frame is missing");
+    k->t0 = sqlite3_column_double(t0.get(), 0);
+  }
+  k->frames = Stmt(c, "SELECT id, t FROM frame WHERE id >= ?1 AND id < ?2 ORDER BY id");
+  k->actors = Stmt(c,
+                   "SELECT frame_id, actor_id, kind, x, y, yaw, speed, accel, length, width "
+                   "FROM actor_state WHERE frame_id >= ?1 AND frame_id < ?2 "
+                   "ORDER BY frame_id, actor_id");
+  k->signals = Stmt(c,
+                    "SELECT frame_id, lane_id, state FROM signal_state "
+                    "WHERE frame_id >= ?1 AND frame_id < ?2 ORDER BY frame_id, lane_id");
+  for (const Stmt* s : {&k->frames, &k->actors, &k->signals}) {
+    s->integer(1, k->next_id);
+    s->integer(2, k->end_id);
+  }
+  if (count > 0) {
+    k->actor_rc = k->step(k->actors);
+    k->signal_rc = k->step(k->signals);
+  }
+  return FrameCursor(std::move(k));
+}
+
+std::vector<Frame> LogReader::read_scene_frames(std::int64_t scene_id) const {
+  FrameCursor cursor = frames(scene_id);
+  std::vector<Frame> out(static_cast<std::size_t>(cursor.remaining()));
+  for (Frame& f : out) cursor.next(f);
+  return out;
+}
+
+void LogReader::check_network(const SceneMeta& scene, const std::string& network_path) {
+  const std::string hash = file_hash(network_path);
+  if (hash != scene.network_hash)
+    throw Error(network_path + ": network differs from the one scene " + std::to_string(scene.id) +
+                " was recorded with (" + scene.network_path + ", hash " + scene.network_hash +
+                "; this file hashes to " + hash + ")");
+}
+
+const std::string& LogReader::path() const { return impl_->c->path; }
+std::string LogReader::bevsim_version() const { return impl_->bevsim_version; }
+std::string LogReader::created_at() const { return impl_->created_at; }
+
+}  // namespace bevsim

@@ -1,0 +1,363 @@
+// The SUMO bridge's implementation, written once against the libsumo API and compiled twice:
+// sim/sumo/libsumo_world.cpp compiles it with `sumo_api = libsumo` (in-process) and
+// sim/sumo/libtraci_world.cpp with `sumo_api = libtraci` (a sumo-gui process). libsumo and libtraci
+// are the same headers compiled into two namespaces, so they cannot share a translation unit.
+//
+// Before including: include <libsumo/libsumo.h> or <libsumo/libtraci.h>, define
+// `namespace sumo_api = ...;` and BEVSIM_SUMO_BACKEND (the namespace name for this copy).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "sim/sumo/backend_api.hpp"
+#include "sim/world/error.hpp"
+#include "sim/sumo/sumo_world.hpp"
+
+namespace bevsim::detail::BEVSIM_SUMO_BACKEND {
+
+inline Polyline to_polyline(const libsumo::TraCIPositionVector& shape) {
+  Polyline out;
+  out.reserve(shape.value.size());
+  for (const auto& p : shape.value) out.emplace_back(p.x, p.y);
+  return out;
+}
+
+inline bool is_crossing_lane(const std::string& lane_id) {
+  // SUMO names crossings ":<junction>_c<k>_0" and walking areas ":<junction>_w<k>_0".
+  const auto pos = lane_id.rfind("_c");
+  return !lane_id.empty() && lane_id[0] == ':' && pos != std::string::npos && pos + 2 < lane_id.size() &&
+         std::isdigit(static_cast<unsigned char>(lane_id[pos + 2]));
+}
+inline bool is_walkingarea_lane(const std::string& lane_id) {
+  const auto pos = lane_id.rfind("_w");
+  return !lane_id.empty() && lane_id[0] == ':' && pos != std::string::npos && pos + 2 < lane_id.size() &&
+         std::isdigit(static_cast<unsigned char>(lane_id[pos + 2]));
+}
+
+inline ActorKind kind_from_vclass(const std::string& vclass) {
+  if (vclass == "pedestrian") return ActorKind::pedestrian;
+  if (vclass == "bicycle" || vclass == "moped") return ActorKind::cyclist;
+  return ActorKind::vehicle;
+}
+
+// One incoming lane of a traffic light and the signal indices of its links.
+struct ControlledLane {
+  std::string tls_id;
+  std::string lane_id;
+  std::vector<int> link_indices;
+};
+
+// Reads the static network from the running simulation, and the incoming lanes of every
+// traffic light with their signal indices.
+inline void read_road_map_from_sumo(RoadMap& map, std::vector<ControlledLane>& controlled_lanes) {
+  std::set<std::string> signalized;
+  std::map<std::string, ControlledLane> controlled;
+  for (const std::string& tls : sumo_api::TrafficLight::getIDList()) {
+    const auto links = sumo_api::TrafficLight::getControlledLinks(tls);
+    for (std::size_t index = 0; index < links.size(); ++index) {
+      for (const libsumo::TraCILink& link : links[index]) {
+        if (link.fromLane.empty() || link.fromLane[0] == ':') continue;  // walking areas
+        ControlledLane& lane = controlled[tls + "|" + link.fromLane];
+        lane.tls_id = tls;
+        lane.lane_id = link.fromLane;
+        lane.link_indices.push_back(static_cast<int>(index));
+        signalized.insert(link.fromLane);
+      }
+    }
+  }
+  for (auto& [key, lane] : controlled) controlled_lanes.push_back(lane);
+
+  for (const std::string& id : sumo_api::Lane::getIDList()) {
+    if (is_walkingarea_lane(id)) continue;
+    const Polyline shape = to_polyline(sumo_api::Lane::getShape(id));
+    if (shape.size() < 2) continue;
+    const double width = sumo_api::Lane::getWidth(id);
+    const std::vector<std::string> allowed = sumo_api::Lane::getAllowed(id);
+    const bool pedestrian_only = allowed.size() == 1 && allowed[0] == "pedestrian";
+    if (is_crossing_lane(id)) {
+      map.crosswalks.push_back({id, shape, width, {}});
+      continue;
+    }
+    Lane lane;
+    lane.id = id;
+    lane.edge_id = sumo_api::Lane::getEdgeID(id);
+    lane.centreline = shape;
+    lane.width = width;
+    lane.max_speed = sumo_api::Lane::getMaxSpeed(id);
+    lane.internal = id[0] == ':';
+    lane.drivable = !pedestrian_only && (allowed.empty() || std::count(allowed.begin(), allowed.end(), "passenger"));
+    for (const libsumo::TraCIConnection& c : sumo_api::Lane::getLinks(id)) {
+      const std::string next = c.approachedInternal.empty() ? c.approachedLane : c.approachedInternal;
+      if (!next.empty()) lane.successors.push_back(next);
+    }
+    if (!lane.internal && lane.drivable && !lane.successors.empty()) {
+      const Vec2 end = shape.back(), before = shape[shape.size() - 2];
+      Vec2 dir = end - before;
+      if (dir.norm() > 1e-9) dir.normalize();
+      const Vec2 left(-dir.y(), dir.x());
+      map.stop_lines.push_back({id, end + 0.5 * width * left, end - 0.5 * width * left, signalized.count(id) > 0});
+    }
+    map.lanes.push_back(std::move(lane));
+  }
+  for (const std::string& id : sumo_api::Junction::getIDList()) {
+    if (id.empty() || id[0] == ':') continue;
+    Polygon poly = to_polyline(sumo_api::Junction::getShape(id));
+    if (poly.size() >= 3) map.junctions.push_back({id, std::move(poly)});
+  }
+  map.finalize();
+}
+
+class Backend final : public SumoBackend {
+ public:
+  Backend(const Scenario& scenario, int seed, const SumoOptions& options)
+      : scenario_(scenario), seed_(seed), options_(options) {
+    if (sumo_api::Simulation::isLoaded()) sumo_api::Simulation::close();
+    std::vector<std::string> args = {options.gui ? "sumo-gui" : "sumo",
+                                     "--net-file", scenario.network,
+                                     "--seed", std::to_string(seed),
+                                     "--step-length", fmt(scenario.step_length_s),
+                                     "--collision.action", "warn",
+                                     "--time-to-teleport", "-1",
+                                     "--no-step-log", "true",
+                                     "--no-warnings", "true",
+                                     "--duration-log.disable", "true"};
+    if (!scenario.routes.empty()) {
+      args.push_back("--route-files");
+      args.push_back(join(scenario.routes));
+    }
+    if (!scenario.additional.empty()) {
+      args.push_back("--additional-files");
+      args.push_back(join(scenario.additional));
+    }
+    if (options.gui) {
+      args.push_back("--start");
+      args.push_back("--quit-on-end");
+    }
+    args.insert(args.end(), scenario.sumo_args.begin(), scenario.sumo_args.end());
+    call("Simulation::start", [&] { sumo_api::Simulation::start(args); });
+    call("reading the road map", [&] { read_road_map(); });
+    call("adding the ego", [&] { add_ego(); });
+    call("waiting for the ego", [&] { wait_for_ego(); });
+  }
+
+  ~Backend() override {
+    try {
+      if (sumo_api::Simulation::isLoaded()) sumo_api::Simulation::close();
+    } catch (...) {
+      // Closing a simulation that already failed must not throw out of a destructor.
+    }
+  }
+
+  const RoadMap& road_map() const override { return map_; }
+  double time() const override { return static_cast<double>(ticks_) * scenario_.step_length_s; }
+  long ticks() const override { return ticks_; }
+  bool ego_present() const override { return ego_present_; }
+  std::vector<std::string> ego_route() const override { return ego_route_; }
+
+  Frame frame() const override {
+    Frame f;
+    f.t = time();
+    call("snapshot", [&] {
+      const std::vector<std::string> ids = sumo_api::Vehicle::getIDList();
+      f.actors.reserve(ids.size());
+      for (const std::string& id : ids) {
+        if (id == scenario_.ego.id) {
+          f.ego = read_vehicle(id);
+        } else {
+          f.actors.push_back(read_vehicle(id));
+        }
+      }
+      for (const std::string& id : sumo_api::Person::getIDList()) f.actors.push_back(read_person(id));
+      std::sort(f.actors.begin(), f.actors.end(), [](const Actor& a, const Actor& b) { return a.id < b.id; });
+      read_signals(f.signals);
+    });
+    if (!ego_present_) f.ego.id = scenario_.ego.id;
+    return f;
+  }
+
+  void step() override {
+    call("Simulation::step", [&] {
+      sumo_api::Simulation::step();
+      ++ticks_;
+      refresh_ego_presence();
+    });
+  }
+
+  void place_ego(const Pose& centre) override {
+    if (!ego_present_) return;
+    const double length = vehicle_geometry(scenario_.ego.id).first;
+    place(scenario_.ego.id, centre, length);
+  }
+
+  void place_actor(const std::string& id, const Pose& centre) override {
+    call("Vehicle::moveToXY(" + id + ")", [&] {
+      if (!known_vehicle(id)) return;
+      if (!replayed_.count(id)) {
+        sumo_api::Vehicle::setSpeedMode(id, 0);
+        sumo_api::Vehicle::setLaneChangeMode(id, 0);
+        replayed_.insert(id);
+      }
+      const double length = vehicle_geometry(id).first;
+      const Vec2 front = sumo_front_from_pose(centre, length);
+      sumo_api::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), sumo_angle_from_yaw(centre.yaw), 2);
+    });
+  }
+
+  void remove_actor(const std::string& id) override {
+    call("Vehicle::remove(" + id + ")", [&] {
+      if (known_vehicle(id)) sumo_api::Vehicle::remove(id);
+    });
+  }
+
+ private:
+  template <class F>
+  void call(const std::string& what, F&& f) const {
+    try {
+      f();
+    } catch (const Error&) {
+      throw;
+    } catch (const libsumo::TraCIException& e) {
+      throw Error("scenario " + scenario_.name + " (" + scenario_.file + "): SUMO " + what + ": " + e.what());
+    } catch (const std::exception& e) {
+      throw Error("scenario " + scenario_.name + " (" + scenario_.file + "): SUMO " + what + ": " + e.what());
+    }
+  }
+
+  static std::string fmt(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+  }
+  static std::string join(const std::vector<std::string>& items) {
+    std::string out;
+    for (const auto& s : items) out += (out.empty() ? "" : ",") + s;
+    return out;
+  }
+
+  bool known_vehicle(const std::string& id) const {
+    const auto ids = sumo_api::Vehicle::getIDList();
+    return std::find(ids.begin(), ids.end(), id) != ids.end();
+  }
+
+  // Length and width never change for a vehicle, so they are read once.
+  const std::pair<double, double>& vehicle_geometry(const std::string& id) const {
+    auto it = geometry_.find(id);
+    if (it == geometry_.end()) {
+      it = geometry_.emplace(id, std::make_pair(sumo_api::Vehicle::getLength(id), sumo_api::Vehicle::getWidth(id))).first;
+      kinds_.emplace(id, kind_from_vclass(sumo_api::Vehicle::getVehicleClass(id)));
+    }
+    return it->second;
+  }
+
+  Actor read_vehicle(const std::string& id) const {
+    Actor a;
+    a.id = id;
+    const auto& [length, width] = vehicle_geometry(id);
+    a.kind = kinds_.at(id);
+    a.length = length;
+    a.width = width;
+    const libsumo::TraCIPosition p = sumo_api::Vehicle::getPosition(id);
+    a.pose = pose_from_sumo(p.x, p.y, sumo_api::Vehicle::getAngle(id), length);
+    a.speed = sumo_api::Vehicle::getSpeed(id);
+    a.accel = sumo_api::Vehicle::getAcceleration(id);
+    return a;
+  }
+
+  Actor read_person(const std::string& id) const {
+    Actor a;
+    a.id = id;
+    a.kind = ActorKind::pedestrian;
+    a.length = sumo_api::Person::getLength(id);
+    a.width = sumo_api::Person::getWidth(id);
+    const libsumo::TraCIPosition p = sumo_api::Person::getPosition(id);
+    a.pose = pose_from_sumo(p.x, p.y, sumo_api::Person::getAngle(id), a.length);
+    a.speed = sumo_api::Person::getSpeed(id);
+    return a;
+  }
+
+  void read_signals(std::vector<SignalState>& out) const {
+    std::map<std::string, std::string> state_of_tls;
+    for (const ControlledLane& lane : controlled_) {
+      auto it = state_of_tls.find(lane.tls_id);
+      if (it == state_of_tls.end())
+        it = state_of_tls.emplace(lane.tls_id, sumo_api::TrafficLight::getRedYellowGreenState(lane.tls_id)).first;
+      const std::string& state = it->second;
+      // The most permissive link wins: green > yellow > red (see SignalState).
+      int best = -1;
+      for (int index : lane.link_indices) {
+        if (index < 0 || index >= static_cast<int>(state.size())) continue;
+        const char c = state[static_cast<std::size_t>(index)];
+        const int rank = (c == 'G' || c == 'g' || c == 'o' || c == 'O') ? 2 : (c == 'y' || c == 'Y') ? 1 : 0;
+        best = std::max(best, rank);
+      }
+      if (best < 0) continue;
+      out.push_back({lane.lane_id, best == 2 ? SignalColor::green : best == 1 ? SignalColor::yellow : SignalColor::red});
+    }
+  }
+
+  void place(const std::string& id, const Pose& centre, double length) {
+    call("Vehicle::moveToXY(" + id + ")", [&] {
+      const Vec2 front = sumo_front_from_pose(centre, length);
+      sumo_api::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), sumo_angle_from_yaw(centre.yaw), 2);
+    });
+  }
+
+  void read_road_map() { read_road_map_from_sumo(map_, controlled_); }
+
+  void add_ego() {
+    const EgoSpec& ego = scenario_.ego;
+    if (ego.existing) return;
+    std::vector<std::string> edges = ego.route;
+    if (edges.empty()) {
+      const libsumo::TraCIStage stage = sumo_api::Simulation::findRoute(ego.from, ego.to, ego.vehicle_type);
+      edges = stage.edges;
+      if (edges.empty()) throw Error("scenario " + scenario_.name + ": ego: no route from edge `" + ego.from +
+                                     "` to edge `" + ego.to + "`");
+    }
+    const std::string route_id = "bevsim_ego_route";
+    sumo_api::Route::add(route_id, edges);
+    sumo_api::Vehicle::add(ego.id, route_id, ego.vehicle_type, fmt(ego.depart_s), ego.depart_lane, "base",
+                           ego.depart_speed);
+  }
+
+  void refresh_ego_presence() {
+    const auto ids = sumo_api::Vehicle::getIDList();
+    ego_present_ = std::find(ids.begin(), ids.end(), scenario_.ego.id) != ids.end();
+  }
+
+  void wait_for_ego() {
+    const double limit = options_.ego_wait_limit_s + scenario_.ego.depart_s;
+    refresh_ego_presence();
+    while (!ego_present_) {
+      if (sumo_api::Simulation::getTime() > limit)
+        throw Error("scenario " + scenario_.name + " (" + scenario_.file + "): ego: vehicle `" + scenario_.ego.id +
+                    "` did not enter the network within " + fmt(limit) + " s of SUMO time");
+      sumo_api::Simulation::step();
+      refresh_ego_presence();
+    }
+    ego_route_ = sumo_api::Vehicle::getRoute(scenario_.ego.id);
+    if (options_.ego_mode == EgoMode::external) {
+      sumo_api::Vehicle::setSpeedMode(scenario_.ego.id, 0);
+      sumo_api::Vehicle::setLaneChangeMode(scenario_.ego.id, 0);
+    }
+  }
+
+  Scenario scenario_;
+  int seed_;
+  SumoOptions options_;
+  RoadMap map_;
+  std::vector<ControlledLane> controlled_;
+  std::vector<std::string> ego_route_;
+  std::set<std::string> replayed_;
+  mutable std::map<std::string, std::pair<double, double>> geometry_;
+  mutable std::map<std::string, ActorKind> kinds_;
+  long ticks_ = 0;
+  bool ego_present_ = false;
+};
+
+}  // namespace bevsim::detail::BEVSIM_SUMO_BACKEND

@@ -1,0 +1,85 @@
+// The SUMO bridge: the only code that talks to libsumo. It loads a scenario, steps the world
+// by one tick, and turns SUMO's state into bevsim's value types (sim/world/world.hpp).
+//
+// libsumo holds one simulation per process, so at most one SumoWorld exists at a time in a
+// process (a second one throws). Parallel runs are worker processes.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/world/scenario.hpp"
+#include "sim/world/world.hpp"
+
+namespace bevsim {
+
+// ---- SUMO <-> bevsim conventions (golden-tested; see docs/DESIGN.md) ----
+// SUMO reports the front bumper and an angle in degrees, clockwise from north.
+// bevsim uses the box centre and yaw in radians, counter-clockwise from +x (east).
+double yaw_from_sumo_angle(double angle_deg);  // yaw = pi/2 - deg2rad(angle), wrapped
+double sumo_angle_from_yaw(double yaw_rad);    // inverse, in [0, 360)
+// Centre pose from SUMO's front-bumper position, angle and vehicle length (m).
+Pose pose_from_sumo(double front_x, double front_y, double angle_deg, double length_m);
+// Front-bumper position (as moveToXY takes it) from a centre pose and length.
+Vec2 sumo_front_from_pose(const Pose& centre, double length_m);
+
+// Who drives the ego.
+enum class EgoMode {
+  expert,    // SUMO's own car-following and lane changing (the reference pass)
+  external,  // bevsim places the ego each tick with moveToXY (closed loop)
+};
+
+struct SumoOptions {
+  EgoMode ego_mode = EgoMode::expert;
+  bool gui = false;              // run sumo-gui through libtraci instead of libsumo
+  double ego_wait_limit_s = 120; // s of SUMO time to wait for the ego to enter the network
+};
+
+// Reads the static road network of a SUMO .net.xml without a scenario (for datasets and
+// reports that rebuild the map of a log). Not while a SumoWorld is open in this process.
+RoadMap load_road_map(const std::string& network_path);
+
+class SumoWorld {
+ public:
+  // Starts SUMO on the scenario with `seed` and steps until the ego is in the network; that
+  // instant is t = 0 of the scenario clock. Throws bevsim::Error naming the scenario and the
+  // SUMO call that failed.
+  SumoWorld(const Scenario& scenario, int seed, const SumoOptions& options = {});
+  ~SumoWorld();
+  SumoWorld(const SumoWorld&) = delete;
+  SumoWorld& operator=(const SumoWorld&) = delete;
+
+  // The static road network, read once at start-up.
+  const RoadMap& road_map() const;
+  // The world now. `frame().t` is the scenario clock.
+  Frame frame() const;
+  // Advances SUMO by one tick (scenario.step_length_s).
+  void step();
+  // Scenario clock in s, and tick count since t = 0.
+  double time() const;
+  long ticks() const;
+  // False once the ego has left the network (arrived) or vanished.
+  bool ego_present() const;
+  // The edges of the ego's route, in order (for route-following policies).
+  std::vector<std::string> ego_route() const;
+
+  // External mode: places the ego (centre pose) for the next step; SUMO derives its speed from
+  // the displacement, so followers react to it.
+  void place_ego(const Pose& centre);
+  // Replay background: places another vehicle (centre pose) for the next step, with
+  // car-following off. Vehicles not yet in SUMO are ignored.
+  void place_actor(const std::string& id, const Pose& centre);
+  // Replay background: removes vehicles SUMO would insert or keep that the reference lacks.
+  void remove_actor(const std::string& id);
+
+  const Scenario& scenario() const;
+  int seed() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bevsim

@@ -1,0 +1,70 @@
+// Scenario and suite files (YAML), read in one place (sim/world/scenario.cpp).
+//
+// A scenario names a SUMO network and route files, how long to run, the seed, and which
+// vehicle is the ego. A suite is a list of scenarios (or glob patterns) times a list of seeds.
+// Every error names `file:line: field: why`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace bevsim {
+
+// Which vehicle is the ego. Either `id` names a vehicle of the route files (`existing`), or
+// bevsim adds the ego itself with `route` (edge ids) or `from`/`to` (edges, SUMO routes it).
+struct EgoSpec {
+  std::string id = "ego";
+  bool existing = false;                  // the ego is a vehicle of the route files
+  std::vector<std::string> route;         // edge ids, when bevsim adds the ego
+  std::string from, to;                   // edge ids, when bevsim adds the ego
+  double depart_s = 0.0;                  // s of SUMO time, when bevsim adds the ego
+  std::string vehicle_type = "DEFAULT_VEHTYPE";
+  std::string depart_lane = "best";       // SUMO departLane
+  std::string depart_speed = "max";       // SUMO departSpeed
+};
+
+// How background traffic behaves in the closed-loop pass.
+enum class Background {
+  reactive,  // SUMO drives it and it reacts to the ego (the default)
+  replay,    // it replays the reference pass's positions and ignores the ego (like L5Kit)
+};
+const char* to_string(Background b);
+
+struct Scenario {
+  std::string name;
+  std::string file;                  // the YAML it came from (absolute), for messages
+  std::string network;               // .net.xml, absolute
+  std::vector<std::string> routes;   // route/trip files, absolute
+  std::vector<std::string> additional;  // SUMO additional files (e.g. signal programs), absolute
+  double duration_s = 30.0;          // s of scenario clock, counted from the ego's first tick
+  double step_length_s = 0.1;        // s per tick
+  int seed = 1;                      // SUMO --seed
+  EgoSpec ego;
+  Background background = Background::reactive;
+  std::vector<std::string> sumo_args;  // extra SUMO options, appended last
+
+  // Throws bevsim::Error naming the file and field of the first problem.
+  void validate() const;
+};
+
+// One unit of work: a scenario with the seed to run it under.
+struct SuiteItem {
+  Scenario scenario;
+  int seed = 1;
+};
+
+struct Suite {
+  std::string name;
+  std::string file;
+  std::vector<SuiteItem> items;  // ordered by scenario name, then seed
+};
+
+// Reads and validates one scenario file.
+Scenario load_scenario(const std::string& path);
+
+// Reads a suite file, or a single scenario file as a suite of one. A suite lists
+// `scenarios:` (paths or glob patterns, relative to the suite file) and optional `seeds:`
+// (default: each scenario's own seed) and `duration_s:` (overrides every scenario's).
+Suite load_suite(const std::string& path);
+
+}  // namespace bevsim

@@ -1,0 +1,79 @@
+// report.md: the paper's table, plots, per-scenario tables and provenance as Markdown.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "sim/score/metrics.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
+#include "tools/common.hpp"
+#include "tools/report/parts.hpp"
+
+namespace bevsim::tools::report_detail {
+
+std::string markdown(const std::vector<ReportInput>& inputs, const PaperTable& table, const std::vector<Plot>& plots,
+                     const std::vector<ScenarioGroup>& groups, const std::vector<std::string>& notes) {
+  std::ostringstream md;
+  md << "# bevsim report: " << suites_text(inputs) << "\n\n";
+  md << "Compared: " << join_labels(inputs) << " (" << inputs.size() << " results files).\n\n";
+  md << "## Metrics in the paper's layout\n\n" << paper_table_markdown(table) << "\n" << kTableNote << "\n\n";
+  if (!table.metrics_without_data.empty()) {
+    md << "No input has ";
+    for (std::size_t i = 0; i < table.metrics_without_data.size(); ++i)
+      md << (i ? ", " : "") << table.metrics_without_data[i];
+    md << "; those rows are left out.\n\n";
+  }
+  if (!plots.empty()) {
+    md << "## Metrics versus horizon\n\n";
+    for (const Plot& p : plots) md << "![" << p.metric << " versus horizon](" << p.file << ")\n";
+    md << "\n";
+  }
+  const std::vector<std::string> columns = scenario_columns(inputs);
+  md << "## Scenarios\n\n| Scenario | Seed | Policy | Status | distance (m) | collisions |";
+  for (const std::string& c : columns) md << " " << c << " |";
+  md << " Picture |\n|---|---:|---|---|---:|---:|";
+  for (std::size_t i = 0; i < columns.size(); ++i) md << "---:|";
+  md << "---|\n";
+  for (const ScenarioGroup& g : groups)
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      const ScenarioResult* r = g.results[i];
+      if (!r) continue;
+      md << "| " << md_escape(g.name) << " | " << g.seed << " | " << md_escape(inputs[i].label) << " | "
+         << md_escape(r->status + (r->error.empty() ? "" : ": " + r->error)) << " | "
+         << format_value(r->ego_distance_m) << " | " << collision_count(*r) << " |";
+      for (const std::string& c : columns) {
+        const auto it = r->metrics.find(c);
+        md << " " << (it == r->metrics.end() ? "—" : format_value(it->second)) << " |";
+      }
+      md << " " << (g.picture.empty() ? "—" : "[picture](" + g.picture + ")") << " |\n";
+    }
+  md << "\n## Scenario pictures\n\nEach picture shows the road map, the reference (expert) path dashed in black, "
+        "every policy's executed path in its colour (a dot where it ends), and collisions as red crosses.\n\n";
+  for (const ScenarioGroup& g : groups) {
+    if (g.picture.empty()) continue;
+    md << "### " << g.name << ", seed " << g.seed << "\n\n![" << g.name << " seed " << g.seed << "](" << g.picture
+       << ")\n\n";
+    if (!g.map_note.empty()) md << "*" << g.map_note << "*\n\n";
+  }
+  md << "## Provenance\n\n| |";
+  for (const ReportInput& in : inputs) md << " " << md_escape(in.label) << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < inputs.size(); ++i) md << "---|";
+  md << "\n";
+  for (const ProvenanceRow& row : provenance_rows()) {
+    md << "| " << row.title << " |";
+    for (const ReportInput& in : inputs) md << " " << md_escape(row.value(in)) << " |";
+    md << "\n";
+  }
+  if (!notes.empty()) {
+    md << "\n## Notes\n\n";
+    for (const std::string& n : notes) md << "- " << n << "\n";
+  }
+  return md.str();
+}
+
+}  // namespace bevsim::tools::report_detail

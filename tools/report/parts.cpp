@@ -1,0 +1,183 @@
+// The text helpers and provenance rows that the report's page writers share.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "sim/score/metrics.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
+#include "tools/common.hpp"
+#include "tools/report/parts.hpp"
+
+namespace bevsim::tools::report_detail {
+namespace fs = std::filesystem;
+
+json parse_json_file(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw Error(path + ": " + what + " not found");
+  const std::string text = read_file(path);
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw Error(path + ": " + what + " is not valid JSON: " + e.what());
+  }
+}
+
+std::string number_text(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", round_metric(v));
+  return buf;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string md_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '|') out += "\\|";
+    else if (c == '\n') out += ' ';
+    else out += c;
+  }
+  return out;
+}
+
+std::string safe_name(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  return out.empty() ? "_" : out;
+}
+
+std::string unit_label(const std::string& metric) {
+  const std::string unit = metric_info(metric).unit;
+  return unit == "1" ? "share" : unit;
+}
+
+std::string column_title(std::size_t c) {
+  if (c == kPaperHorizonsS.size()) return "Average";
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "@%gs", kPaperHorizonsS[c]);
+  return buf;
+}
+
+std::string trace_path(const std::string& results_path, const std::string& name, int seed) {
+  return (fs::path(results_path).parent_path() / "trajectories" / (name + "-s" + std::to_string(seed) + ".json"))
+      .string();
+}
+
+std::vector<Vec2> read_path(const json& j, const std::string& field, const std::string& where) {
+  std::vector<Vec2> out;
+  if (!j.contains(field)) return out;
+  const json& a = j.at(field);
+  if (!a.is_array()) throw Error(where + ": " + field + ": expected a list of [x, y]");
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const json& p = a[i];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      throw Error(where + ": " + field + "[" + std::to_string(i) + "]: expected [x, y] numbers");
+    const Vec2 v(p[0].get<double>(), p[1].get<double>());
+    if (!std::isfinite(v.x()) || !std::isfinite(v.y()))
+      throw Error(where + ": " + field + "[" + std::to_string(i) + "]: not finite");
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::string provenance_field(const json& run, const std::string& key) {
+  if (!run.is_object() || !run.contains(key) || run.at(key).is_null()) return "—";
+  const json& v = run.at(key);
+  if (v.is_string()) return v.get<std::string>().empty() ? "—" : v.get<std::string>();
+  if (key == "wall_s" && v.is_number()) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f s", v.get<double>());
+    return buf;
+  }
+  if (key == "seeds" && v.is_array()) {
+    // One seed per suite item: the distinct ones say what was run.
+    std::set<long> seeds;
+    for (const json& e : v)
+      if (e.is_number_integer()) seeds.insert(e.get<long>());
+    std::string out;
+    for (long seed : seeds) out += (out.empty() ? "" : ", ") + std::to_string(seed);
+    return out.empty() ? "—" : out;
+  }
+  if (v.is_array()) {
+    std::string out;
+    for (const json& e : v) out += (out.empty() ? "" : ", ") + (e.is_string() ? e.get<std::string>() : e.dump());
+    return out.empty() ? "—" : out;
+  }
+  return v.dump();
+}
+
+std::string model_hash(const json& run) {
+  for (const char* key : {"model_hash", "checkpoint_hash", "model_checkpoint_hash"}) {
+    const std::string v = provenance_field(run, key);
+    if (v != "—") return v;
+  }
+  return "—";
+}
+
+std::vector<ProvenanceRow> provenance_rows() {
+  return {
+      {"results file", [](const ReportInput& in) { return in.results_path; }},
+      {"suite", [](const ReportInput& in) { return in.suite.empty() ? "—" : in.suite; }},
+      {"suite file", [](const ReportInput& in) { return provenance_field(in.provenance, "input"); }},
+      {"policy spec", [](const ReportInput& in) { return provenance_field(in.provenance, "policy"); }},
+      {"model checkpoint hash", [](const ReportInput& in) { return model_hash(in.provenance); }},
+      {"seeds", [](const ReportInput& in) { return provenance_field(in.provenance, "seeds"); }},
+      {"wall time", [](const ReportInput& in) { return provenance_field(in.provenance, "wall_s"); }},
+      {"bevsim version", [](const ReportInput& in) { return provenance_field(in.provenance, "bevsim_version"); }},
+      {"git commit", [](const ReportInput& in) { return provenance_field(in.provenance, "git_commit"); }},
+      {"SUMO version", [](const ReportInput& in) { return provenance_field(in.provenance, "sumo_version"); }},
+      {"host", [](const ReportInput& in) { return provenance_field(in.provenance, "host"); }},
+      {"started at", [](const ReportInput& in) { return provenance_field(in.provenance, "started_at"); }},
+  };
+}
+
+std::vector<std::string> scenario_columns(const std::vector<ReportInput>& inputs) {
+  static const char* preferred[] = {"L2@full", "CR@full", "OR@full", "ORda@full", "progress@full",
+                                    "max_jerk@full", "ADE@avg", "FDE@avg", "ADR@avg", "FDR@avg"};
+  std::vector<std::string> out;
+  for (const char* key : preferred) {
+    bool any = false;
+    for (const ReportInput& in : inputs)
+      for (const ScenarioResult& r : in.scenarios) any = any || r.metrics.count(key);
+    if (any) out.push_back(key);
+  }
+  return out;
+}
+
+int collision_count(const ScenarioResult& r) {
+  int n = 0;
+  for (const RunEvent& e : r.events) n += e.type == "collision";
+  return n;
+}
+
+std::string join_labels(const std::vector<ReportInput>& inputs) {
+  std::string out;
+  for (const ReportInput& in : inputs) out += (out.empty() ? "" : ", ") + in.label;
+  return out;
+}
+
+std::string suites_text(const std::vector<ReportInput>& inputs) {
+  std::set<std::string> names;
+  for (const ReportInput& in : inputs) names.insert(in.suite.empty() ? "?" : in.suite);
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+const char* const kTableNote =
+    "Suite means over scenarios; lower is better for every row, and the best value of each column "
+    "within a metric is in bold. Average is the metric's `@avg` value where the results have one "
+    "(open loop), else the mean of the five horizons. ADE/FDE/FDR/ADR are open-loop (`bevsim "
+    "eval-open`), L2/CR/OR closed-loop (`bevsim run`); CR and OR are shares of scenes.";
+
+}  // namespace bevsim::tools::report_detail

@@ -1,0 +1,81 @@
+// Internal to tools/report/: what the page writers share. The report's model (inputs, the
+// paper's table) is tools/report/report.hpp; these are the text helpers, the per-scenario groups
+// and the page writers that write_report() calls, one file per format.
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tools/report/report.hpp"
+
+namespace bevsim::tools::report_detail {
+
+using nlohmann::json;
+
+// Reads and parses a JSON file; errors name `path` and `what` ("results file", ...).
+json parse_json_file(const std::string& path, const std::string& what);
+// A metric value as text, rounded like results.json.
+std::string number_text(double v);
+// A CSV field, quoted when it holds a comma, quote or newline.
+std::string csv_field(const std::string& s);
+// Markdown table cells: a `|` would end the cell.
+std::string md_escape(const std::string& s);
+// Scenario names become file names and HTML ids.
+std::string safe_name(const std::string& s);
+// The unit of a metric for axis labels ("share" for dimensionless ones).
+std::string unit_label(const std::string& metric);
+// The paper table's column title: "@0.5s" ... "@4s", then "Average".
+std::string column_title(std::size_t c);
+// <results folder>/trajectories/<name>-s<seed>.json
+std::string trace_path(const std::string& results_path, const std::string& name, int seed);
+// A list of [x, y] at j[field] (empty when absent); errors name `where` and the index.
+std::vector<Vec2> read_path(const json& j, const std::string& field, const std::string& where);
+// Provenance fields of run.json as text; "—" when absent.
+std::string provenance_field(const json& run, const std::string& key);
+// The model checkpoint hash, which goes by a few names across run.json writers.
+std::string model_hash(const json& run);
+
+struct ProvenanceRow {
+  const char* title;
+  std::function<std::string(const ReportInput&)> value;
+};
+std::vector<ProvenanceRow> provenance_rows();
+
+// The per-scenario table's metric columns: the headline keys that any scenario has.
+std::vector<std::string> scenario_columns(const std::vector<ReportInput>& inputs);
+int collision_count(const ScenarioResult& r);
+
+// One (scenario, seed) of the report, with every input's result and trace.
+struct ScenarioGroup {
+  std::string name;
+  int seed = 0;
+  std::vector<const ScenarioResult*> results;  // per input, null where the input lacks it
+  std::vector<std::optional<TrajectoryTrace>> traces;  // per input
+  std::string picture;   // relative path of its PNG, empty when there is none
+  std::string png;       // PNG bytes
+  std::string map_note;  // why the map is missing, if it is
+  std::string anchor() const { return "scenario-" + safe_name(name) + "-s" + std::to_string(seed); }
+};
+
+struct Plot {
+  std::string metric, file, png;
+};
+
+std::string join_labels(const std::vector<ReportInput>& inputs);
+std::string suites_text(const std::vector<ReportInput>& inputs);
+extern const char* const kTableNote;
+
+// The pages, one per format (tools/report/markdown.cpp, html.cpp, report.cpp).
+std::string markdown(const std::vector<ReportInput>& inputs, const PaperTable& table,
+                     const std::vector<Plot>& plots, const std::vector<ScenarioGroup>& groups,
+                     const std::vector<std::string>& notes);
+std::string html(const std::vector<ReportInput>& inputs, const PaperTable& table,
+                 const std::vector<Plot>& plots, const std::vector<ScenarioGroup>& groups,
+                 const std::vector<std::string>& notes);
+json report_json(const std::vector<ReportInput>& inputs, const PaperTable& table,
+                 const std::vector<std::string>& notes);
+
+}  // namespace bevsim::tools::report_detail

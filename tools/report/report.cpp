@@ -1,0 +1,172 @@
+// write_report(): loads every input, draws the pictures and writes report.md, index.html,
+// report.json and the CSVs into the output folder.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "sim/score/metrics.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
+#include "tools/common.hpp"
+#include "tools/report/parts.hpp"
+#include "sim/sumo/sumo_world.hpp"
+#include "sim/world/scenario.hpp"
+
+namespace bevsim::tools {
+
+namespace report_detail {
+
+json report_json(const std::vector<ReportInput>& inputs, const PaperTable& table, const std::vector<std::string>& notes) {
+  json j;
+  j["format"] = "bevsim-report-1";
+  j["inputs"] = json::array();
+  for (const ReportInput& in : inputs)
+    j["inputs"].push_back({{"label", in.label}, {"results", in.results_path}, {"policy", in.policy},
+                           {"suite", in.suite}, {"provenance", in.provenance}, {"summary", in.summary}});
+  j["paper_table"] = json::array();
+  for (const PaperRow& row : table.rows) {
+    json cells = json::object();
+    for (std::size_t c = 0; c < kPaperColumns; ++c)
+      cells[column_title(c)] = row.cells[c].value ? json{{"value", round_metric(*row.cells[c].value)},
+                                                         {"best", row.cells[c].best}}
+                                                  : json(nullptr);
+    j["paper_table"].push_back({{"metric", row.metric}, {"policy", row.label}, {"cells", cells}});
+  }
+  j["notes"] = notes;
+  return j;
+}
+
+}  // namespace report_detail
+
+using namespace report_detail;
+namespace fs = std::filesystem;
+
+ReportSummary write_report(const std::vector<std::string>& results_paths, const ReportOptions& options) {
+  if (results_paths.empty()) throw Error("report: no results files given");
+  if (options.out_dir.empty()) throw Error("--out: the output folder is empty");
+  if (!options.labels.empty() && options.labels.size() != results_paths.size())
+    throw Error("--label: " + std::to_string(options.labels.size()) + " labels for " +
+                std::to_string(results_paths.size()) + " results files");
+
+  // 1. Every input, before anything is written.
+  std::vector<ReportInput> inputs;
+  for (const std::string& path : results_paths) inputs.push_back(load_report_input(path));
+  const std::vector<std::string> labels = options.labels.empty() ? unique_labels(inputs) : options.labels;
+  for (std::size_t i = 0; i < inputs.size(); ++i) inputs[i].label = labels[i];
+
+  ReportSummary summary;
+  std::vector<std::string> notes;
+
+  // 2. Scenario groups, ordered by (name, seed), with each input's result and trace.
+  std::map<std::pair<std::string, int>, ScenarioGroup> by_key;
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+    for (const ScenarioResult& r : inputs[i].scenarios) {
+      ScenarioGroup& g = by_key[{r.name, r.seed}];
+      g.name = r.name;
+      g.seed = r.seed;
+      g.results.resize(inputs.size(), nullptr);
+      g.traces.resize(inputs.size());
+      if (g.results[i]) throw Error(inputs[i].results_path + ": scenario " + r.name + " seed " +
+                                    std::to_string(r.seed) + " appears twice");
+      g.results[i] = &r;
+      g.traces[i] = load_trajectory(inputs[i].results_path, r.name, r.seed);
+      if (!g.traces[i] && r.status == "ok")
+        notes.push_back(inputs[i].label + ": no trajectory file for " + r.name + " seed " + std::to_string(r.seed) +
+                        " (" + trace_path(inputs[i].results_path, r.name, r.seed) + ")");
+    }
+  std::vector<ScenarioGroup> groups;
+  for (auto& [key, g] : by_key) groups.push_back(std::move(g));
+
+  // 3. Scenario pictures. Each distinct scenario file is opened in SUMO once for its road map
+  // (the map does not depend on the seed); one SumoWorld at a time, as libsumo requires.
+  std::map<std::string, std::optional<RoadMap>> maps;
+  std::map<std::string, std::string> map_notes;
+  for (ScenarioGroup& g : groups) {
+    std::vector<PictureTrace> traces;
+    std::string scenario_file;
+    for (std::size_t i = 0; i < inputs.size(); ++i)
+      if (g.traces[i]) {
+        traces.push_back({inputs[i].label, policy_colour(i), &*g.traces[i]});
+        if (scenario_file.empty()) scenario_file = g.traces[i]->scenario_file;
+      }
+    if (traces.empty()) continue;
+    const RoadMap* map = nullptr;
+    if (!options.draw_maps) {
+      g.map_note = "map not drawn (--no-map)";
+    } else if (scenario_file.empty()) {
+      g.map_note = "map unavailable: the trajectory names no scenario file";
+    } else {
+      if (!maps.count(scenario_file)) {
+        std::error_code ec;
+        if (!fs::exists(scenario_file, ec)) {
+          maps[scenario_file] = std::nullopt;
+          map_notes[scenario_file] = "map unavailable: scenario file not found: " + scenario_file;
+        } else {
+          try {
+            const Scenario scenario = load_scenario(scenario_file);
+            SumoWorld world(scenario, g.seed);
+            maps[scenario_file] = world.road_map();
+          } catch (const Error& e) {
+            maps[scenario_file] = std::nullopt;
+            map_notes[scenario_file] = std::string("map unavailable: ") + e.what();
+          }
+        }
+        if (!maps[scenario_file]) notes.push_back(g.name + ": " + map_notes[scenario_file]);
+      }
+      if (maps[scenario_file]) map = &*maps[scenario_file];
+      else g.map_note = map_notes[scenario_file];
+    }
+    const ScenarioPicture picture = scenario_picture(g.name + ", seed " + std::to_string(g.seed), traces, map,
+                                                     g.map_note, options.picture_px);
+    g.picture = "plots/" + g.anchor() + ".png";
+    g.png = encode_png(picture.image, g.picture);
+  }
+
+  // 4. Metric-versus-horizon plots, for every horizon metric some input has.
+  std::vector<Plot> plots;
+  for (const char* metric : {"ADE", "FDE", "FDR", "ADR", "L2", "CR", "OR", "ORda"}) {
+    std::vector<HorizonSeries> series;
+    bool any = false;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      HorizonSeries s{inputs[i].label, policy_colour(i), {}};
+      for (std::size_t c = 0; c < kPaperHorizonsS.size(); ++c) {
+        const auto it = inputs[i].summary.find(metric_key(metric, kPaperHorizonsS[c]));
+        if (it == inputs[i].summary.end()) continue;
+        s.values[c] = it->second;
+        any = true;
+      }
+      series.push_back(s);
+    }
+    if (!any) continue;
+    const std::string title = std::string(metric) + " (" + unit_label(metric) + ") versus horizon";
+    const std::string file = std::string("plots/horizon-") + metric + ".png";
+    const std::optional<double> y_max =
+        metric_info(metric).aggregate == MetricAggregate::share ? std::optional<double>(1.0) : std::nullopt;
+    plots.push_back({metric, file, encode_png(horizon_plot(title, series, y_max), file)});
+  }
+  if (plots.empty()) notes.push_back("no input has per-horizon metrics, so there are no metric plots");
+
+  // 5. The files.
+  const PaperTable table = paper_table(inputs);
+  const fs::path out(options.out_dir);
+  auto write = [&](const std::string& rel, const std::string& contents) {
+    write_file_atomic((out / rel).string(), contents);
+    summary.files.push_back(rel);
+  };
+  for (const Plot& p : plots) write(p.file, p.png);
+  for (const ScenarioGroup& g : groups)
+    if (!g.picture.empty()) write(g.picture, g.png);
+  write("summary.csv", summary_csv(inputs));
+  write("scenarios.csv", scenarios_csv(inputs));
+  write("report.json", dump_json(report_json(inputs, table, notes)));
+  write("report.md", markdown(inputs, table, plots, groups, notes));
+  write("index.html", html(inputs, table, plots, groups, notes));
+  summary.notes = notes;
+  return summary;
+}
+
+}  // namespace bevsim::tools
