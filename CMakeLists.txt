@@ -17,6 +17,7 @@ option(BEVSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(BEVSIM_BUILD_TESTS "Build the GoogleTest suite and the benchmarks" ON)
 option(BEVSIM_WITH_TORCH "Build the GPT agent (libtorch); OFF only for quick work on other modules" ON)
 option(BEVSIM_WITH_MPI "Let `bevsim regress` split a suite across MPI ranks" OFF)
+option(BEVSIM_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, with BEVSIM_SANITIZE)" OFF)
 
 # ---- dependencies, each found the way its package exports it ----
 list(APPEND CMAKE_PREFIX_PATH /usr/share/sumo/cmake)
@@ -47,6 +48,15 @@ target_compile_definitions(bevsim_options INTERFACE
 if(BEVSIM_SANITIZE)
   target_compile_options(bevsim_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(bevsim_options INTERFACE -fsanitize=address,undefined)
+endif()
+# libFuzzer's coverage instrumentation on the project's code; the fuzz executables link libFuzzer
+# itself (tests/fuzz/CMakeLists.txt). The sanitizer runtime provides the instrumentation's hooks
+# in every other executable, so the unit tests of the same build run as usual.
+if(BEVSIM_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang" OR NOT BEVSIM_SANITIZE OR NOT BEVSIM_BUILD_TESTS)
+    message(FATAL_ERROR "BEVSIM_BUILD_FUZZ needs clang (CXX=clang++), BEVSIM_SANITIZE=ON and BEVSIM_BUILD_TESTS=ON")
+  endif()
+  target_compile_options(bevsim_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(planner)

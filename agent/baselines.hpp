@@ -1,6 +1,8 @@
 // Baseline policies, with no torch dependency: the floors and yardsticks the GPT agent is
 // measured against.
 //   expert : log replay of the reference pass (zero error by definition; a sanity check)
+//   track  : the reference pass's next 4 s as waypoints, through the planner and moveToXY like
+//            any other policy: the standing check that planner and control reproduce the expert
 //   cv     : constant velocity and heading
 //   idm    : follows the ego's route centreline with the Intelligent Driver Model
 #pragma once
@@ -14,11 +16,23 @@ namespace bevsim::agent {
 
 // Replays the reference pass: the waypoints are the logged future in the ego frame, and the
 // runner places the ego at the logged poses exactly.
-class ExpertReplayPolicy final : public Policy {
+class ExpertReplayPolicy final : public ReferencePolicy {
  public:
   std::string name() const override { return "expert"; }
-  Decision decide(const PolicyInput& input) override;
+  Decision decide_on_reference(const PolicyInput& input,
+                               const std::vector<Frame>& reference) override;
   bool replays_reference() const override { return true; }
+};
+
+// Tracks the reference pass: at tick k the waypoints are the logged ego centres of ticks
+// k+1 .. k+40 (past the end of the log, straight on at the log's last velocity), written in the
+// ego frame of the ego as it is now in the closed loop. It tests the planner and the control path, not a driver:
+// with `background: replay` it must reproduce the expert.
+class TrackPolicy final : public ReferencePolicy {
+ public:
+  std::string name() const override { return "track"; }
+  Decision decide_on_reference(const PolicyInput& input,
+                               const std::vector<Frame>& reference) override;
 };
 
 // Keeps the current speed and heading for the next 4 s.
@@ -28,8 +42,11 @@ class ConstantVelocityPolicy final : public Policy {
   Decision decide(const PolicyInput& input) override;
 };
 
-// The logged future of the ego from tick k in the ego frame of tick k: 40 waypoints, the last
-// one repeated past the end of the log. Used by the replay policy and the dataset labels.
+// The logged future of the ego from tick k in the ego frame of `now` (by default the logged ego
+// of tick k): 40 waypoints, the last one repeated past the end of the log. Used by the replay
+// and tracking policies and the dataset labels.
 std::vector<Vec2> logged_future_ego(const std::vector<Frame>& frames, std::size_t k);
+std::vector<Vec2> logged_future_ego(const std::vector<Frame>& frames, std::size_t k,
+                                    const Pose& now);
 
 }  // namespace bevsim::agent

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <set>
@@ -139,10 +140,27 @@ Dataset Dataset::open(const std::vector<std::string>& log_paths, const DatasetCo
   std::map<std::string, std::size_t> network_index;
   std::set<std::pair<std::string, std::string>> checked;  // (network path, recorded hash)
   std::vector<std::string> first_user;                    // by network: who needs it, for errors
+  // A log given twice (by another name too), or a scene recorded twice, would count its samples
+  // twice without a word.
+  std::map<std::string, std::string> scene_seen;  // scene identity -> its label
   for (std::size_t log = 0; log < log_paths.size(); ++log) {
+    for (std::size_t other = 0; other < log; ++other) {
+      std::error_code ec;
+      if (log_paths[other] == log_paths[log] ||
+          std::filesystem::equivalent(log_paths[other], log_paths[log], ec))
+        throw Error(log_paths[log] + ": this log is given twice (also as " + log_paths[other] +
+                    ")");
+    }
     const LogReader reader = LogReader::open(log_paths[log]);
     for (const SceneMeta& meta : reader.scenes()) {
       const std::string label = scene_label(log_paths[log], meta);
+      const std::string identity = meta.scenario + '\x1f' + std::to_string(meta.seed) + '\x1f' +
+                                   meta.ego_id + '\x1f' + meta.network_hash + '\x1f' +
+                                   std::to_string(meta.frame_count);
+      const auto seen = scene_seen.emplace(identity, label).first;
+      if (seen->second != label)
+        throw Error(label + ": the same scene is already in the data as " + seen->second +
+                    " (recorded twice?); give each recording once");
       // The labels are 40 frames = 4 s only at the decision tick.
       if (!(std::abs(meta.dt - kDecisionDt) <= 1e-9))
         throw Error(label + ": dt " + std::to_string(meta.dt) + " s, but the dataset needs " +

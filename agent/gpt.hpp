@@ -121,9 +121,18 @@ std::string gpt_config_to_json(const GptConfig& config);
 GptConfig gpt_config_from_json(const std::string& json, const std::string& source);
 
 // Where and how the network runs. Not part of the checkpoint.
+//
+// Thread policy. `threads` is process-wide: creating or loading a model sets torch's intra-op
+// threads (OpenMP, oneDNN, pthreadpool) and OpenBLAS's own pool to it, and torch's inter-op
+// pool to 1 (agent/gpt_model.cpp has the details). Parallel runs are worker processes (`-j N`),
+// each with its own model, so the total is threads x N, which must not exceed the cores: the
+// closed loop and `bevsim run/regress` use 1 thread per worker and `-j` up to the core count;
+// training (`bevsim train --threads T`) runs one process. With 1 thread no library starts a
+// worker that spin-waits (no sched_yield, no OMP_WAIT_POLICY needed).
 struct GptRuntime {
   std::string device = "cpu";  // "cpu", "cuda" or "cuda:N"
-  int threads = 1;             // torch intra-op threads (process-wide); 0 leaves torch's default
+  int threads = 1;             // torch intra-op and BLAS threads (process-wide); 0 leaves the
+                               // libraries' defaults (one per core)
 };
 
 // One training sequence of T steps (1 <= T <= K; every sample of a batch has the same T).
@@ -184,6 +193,8 @@ class GptModel {
  private:
   struct Impl;
   explicit GptModel(std::unique_ptr<Impl> impl);
+  static GptModel create_network(const GptConfig& config, const GptRuntime& runtime,
+                                 bool random_init);
   std::unique_ptr<Impl> impl_;
   friend class GptTrainer;
 };

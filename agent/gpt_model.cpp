@@ -1,10 +1,52 @@
 // GptModel: creating and loading the network, KV-cached decisions and full forward passes.
+#include <dlfcn.h>
+
 #include <cstring>
+#include <mutex>
 
 #include "agent/checkpoint.hpp"
 #include "agent/gpt_net.hpp"
 
 namespace bevsim::agent {
+
+namespace {
+
+// The thread policy (agent/gpt.hpp, GptRuntime::threads). libtorch on this platform runs on
+// three thread pools, and set_num_threads reaches only two of them:
+//  - intra-op: OpenMP (at::parallel_for, oneDNN's convolutions) and pthreadpool;
+//    torch::set_num_threads sizes both;
+//  - inter-op: unused by bevsim (no torch::jit::fork); pinned to 1 so it never starts threads;
+//  - OpenBLAS (linear layers, matmuls): its own pthread pool, started at load with one thread
+//    per core, which torch does not size. Its idle workers spin in sched_yield for about 0.1 s
+//    after every call (a closed loop calls it every few milliseconds, so they never sleep):
+//    53,774 sched_yield calls and 14% of a highway run's CPU time before this policy. Pinned
+//    through openblas_set_num_threads, looked up at run time so that a build against another
+//    BLAS (MKL, reference) still links and runs.
+// OMP_WAIT_POLICY and OPENBLAS_NUM_THREADS are read when the libraries load, before main(), so
+// they cannot be set from here; they are not needed either: with one thread no OpenMP or
+// OpenBLAS worker is handed work, so none spins.
+void apply_thread_policy(int threads) {
+  if (threads <= 0) return;  // 0: leave every library at its default
+  torch::set_num_threads(threads);
+  static std::once_flag interop;
+  std::call_once(interop, [] {
+    try {
+      torch::set_num_interop_threads(1);
+    } catch (const c10::Error&) {
+      // Inter-op work already started in this process (only a caller outside bevsim could have
+      // done that); its pool stays as it is.
+    }
+  });
+  using SetThreads = void (*)(int);
+  for (const char* name : {"openblas_set_num_threads", "goto_set_num_threads"}) {
+    if (auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, name))) {
+      set(threads);
+      break;
+    }
+  }
+}
+
+}  // namespace
 
 GptModel::GptModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 GptModel::GptModel(GptModel&&) noexcept = default;
@@ -12,15 +54,20 @@ GptModel& GptModel::operator=(GptModel&&) noexcept = default;
 GptModel::~GptModel() = default;
 
 GptModel GptModel::create(const GptConfig& config, const GptRuntime& runtime) {
+  return create_network(config, runtime, /*random_init=*/true);
+}
+
+GptModel GptModel::create_network(const GptConfig& config, const GptRuntime& runtime,
+                                  bool random_init) {
   config.validate();
   if (runtime.threads < 0) throw Error("threads: must be >= 0");
   auto impl = std::make_unique<Impl>();
   impl->config = config;
   impl->device = parse_device(runtime.device);
-  if (runtime.threads > 0) torch::set_num_threads(runtime.threads);
+  apply_thread_policy(runtime.threads);
   try {
     torch::manual_seed(config.seed);
-    impl->net = BevGpt(config);
+    impl->net = BevGpt(config, random_init);
     impl->net->to(impl->device);
   } catch (const c10::Error& e) {
     rethrow_torch("gpt create", e);
@@ -37,7 +84,8 @@ GptModel GptModel::load(const std::string& path, const GptRuntime& runtime,
       throw Error(path + ": checkpoint config does not match the expected model: " + *diff +
                   " (checkpoint vs expected)");
   }
-  GptModel model = create(file.config, runtime);
+  // Every weight is overwritten from the file, so the random init is skipped.
+  GptModel model = create_network(file.config, runtime, /*random_init=*/false);
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(file.payload.data(), file.payload.size());

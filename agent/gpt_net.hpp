@@ -11,6 +11,8 @@
 #include <torch/torch.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <utility>
@@ -90,6 +92,42 @@ struct KvCache {
 // ---------------------------------------------------------------------------------------------
 // Layers.
 
+// x W^T + b for a linear layer. A KV-cached decision feeds one or two tokens (rows), and for
+// so few rows the BLAS's matrix product packs the whole weight matrix first, every call: with
+// the transformer's 1.8M weights that packing was a third of a decision. A matrix-vector
+// product per row reads the weights once and packs nothing. The sums are ordered differently,
+// so the result moves by float rounding (about 1e-7 relative); training and the full forward
+// pass (many rows) keep the matrix product.
+inline torch::Tensor linear(nn::LinearImpl& layer, const torch::Tensor& x) {
+  const std::int64_t k = x.size(-1);
+  const std::int64_t rows = k > 0 ? x.numel() / k : 0;
+  if (rows > 2 || rows == 0 || torch::GradMode::is_enabled()) return layer.forward(x);
+  const torch::Tensor& w = layer.weight;  // (N, K)
+  const torch::Tensor& b = layer.bias;    // (N,)
+  const auto flat = x.reshape({rows, k});
+  std::vector<std::int64_t> shape(x.sizes().begin(), x.sizes().end());
+  shape.back() = w.size(0);
+  if (rows == 1) return torch::addmv(b, w, flat[0]).view(shape);
+  auto out = torch::empty({rows, w.size(0)}, x.options());
+  for (std::int64_t r = 0; r < rows; ++r) {
+    auto row = out[r];
+    torch::addmv_out(row, b, w, flat[r]);
+  }
+  return out.view(shape);
+}
+inline torch::Tensor linear(nn::Linear& layer, const torch::Tensor& x) { return linear(*layer, x); }
+
+// seq->forward(x), with its linear layers through linear().
+inline torch::Tensor forward_sequential(nn::Sequential& seq, torch::Tensor x) {
+  for (auto& module : *seq) {
+    if (auto* layer = module.ptr()->as<nn::LinearImpl>())
+      x = linear(*layer, x);
+    else
+      x = module.forward(x);
+  }
+  return x;
+}
+
 // Causal self-attention with a learned relative timestep embedding (Shaw et al. 2018).
 class SelfAttentionImpl : public nn::Module {
  public:
@@ -109,7 +147,7 @@ class SelfAttentionImpl : public nn::Module {
   torch::Tensor forward(const torch::Tensor& x, const AttentionContext& ctx, KvCache* cache) {
     const auto B = x.size(0), Nq = x.size(1), C = x.size(2);
     // 1. q, k, v: (B, h, Nq, d)
-    auto qkv = qkv_(x).view({B, Nq, 3, n_head_, head_dim_}).permute({2, 0, 3, 1, 4});
+    auto qkv = linear(qkv_, x).view({B, Nq, 3, n_head_, head_dim_}).permute({2, 0, 3, 1, 4});
     torch::Tensor q = qkv[0], k = qkv[1], v = qkv[2];
     // 2. the cached context: k, v become (B, h, Nk, d)
     if (cache) {
@@ -131,7 +169,7 @@ class SelfAttentionImpl : public nn::Module {
     // 4. weights and output: (B, Nq, C)
     att = attn_drop_(torch::softmax(att, -1));
     auto y = torch::matmul(att, v).transpose(1, 2).reshape({B, Nq, C});
-    return resid_drop_(proj_(y));
+    return resid_drop_(linear(proj_, y));
   }
 
  private:
@@ -156,7 +194,7 @@ class BlockImpl : public nn::Module {
 
   torch::Tensor forward(torch::Tensor x, const AttentionContext& ctx, KvCache* cache) {
     x = x + attn_->forward(ln1_(x), ctx, cache);
-    return x + drop_(fc2_(torch::relu(fc1_(ln2_(x)))));
+    return x + drop_(linear(fc2_, torch::relu(linear(fc1_, ln2_(x)))));
   }
 
  private:
@@ -171,7 +209,10 @@ TORCH_MODULE(Block);
 // The whole network: BEV encoder, motion embedding, transformer, decision and prediction heads.
 class BevGptImpl : public nn::Module {
  public:
-  explicit BevGptImpl(const GptConfig& c) : config_(c) {
+  // `random_init` false leaves the weights as the layers' constructors made them, for a model
+  // whose weights are loaded right after (GptModel::load): the init below costs about as much
+  // as reading the checkpoint.
+  explicit BevGptImpl(const GptConfig& c, bool random_init = true) : config_(c) {
     const auto& ch = c.cnn_channels;
     const std::int64_t grid = c.bev_size / (c.patch << (ch.size() - 1));  // encoder output side
     const std::int64_t flat = ch.back() * grid * grid;
@@ -228,6 +269,7 @@ class BevGptImpl : public nn::Module {
     // scale and the decoder's output depends on its input from the start: with N(0, 0.02) the
     // motion tokens are ~100x smaller than the BEV tokens, every a_t looks alike, and the
     // decoder settles on the mean image (a plateau it takes thousands of steps to leave).
+    if (!random_init) return;
     torch::NoGradGuard no_grad;
     for (auto& m : modules(/*include_self=*/false)) {
       if (auto* linear = m->as<nn::Linear>()) {
@@ -255,10 +297,10 @@ class BevGptImpl : public nn::Module {
   }
 
   // (N, 3, H, W) -> (N, C)
-  torch::Tensor encode_bev(const torch::Tensor& bev) { return encoder_->forward(bev); }
+  torch::Tensor encode_bev(const torch::Tensor& bev) { return forward_sequential(encoder_, bev); }
   // (N, 4) in SI units -> (N, C)
   torch::Tensor embed_motion(const torch::Tensor& motion) {
-    return motion_embed_->forward(motion * motion_inv_scale_);
+    return forward_sequential(motion_embed_, motion * motion_inv_scale_);
   }
   // (B, Nq, C) new tokens -> (B, Nq, C) final hidden states (after ln_f).
   torch::Tensor transformer(torch::Tensor x, const AttentionContext& ctx,
@@ -272,7 +314,7 @@ class BevGptImpl : public nn::Module {
   // (N, C) and the ego speed at the decision (N,) in m/s -> (N, 80) in model units: the head's
   // output, plus with cv_prior the constant-velocity waypoints (speed * t, 0).
   torch::Tensor decide_head(const torch::Tensor& h, const torch::Tensor& speed) {
-    auto out = decision_head_->forward(h);
+    auto out = forward_sequential(decision_head_, h);
     if (!config_.cv_prior) return out;
     auto t = torch::arange(1, kGptWaypoints + 1, h.options()) * 0.1;                      // (40,)
     auto x = speed.unsqueeze(1) * t.unsqueeze(0) / config_.waypoint_scale_m;            // (N, 40)
@@ -316,6 +358,17 @@ class BevGptImpl : public nn::Module {
 TORCH_MODULE(BevGpt);
 
 inline void check_finite(const float* data, std::size_t n, const std::string& what) {
+  // A branch-free pass over the exponent bits first (all ones: infinite or NaN), which the
+  // compiler vectorizes, then the search for the index only when something is wrong: a decision
+  // checks a whole BEV (150k floats at 224 px) every tick.
+  constexpr std::uint32_t kExponent = 0x7f800000u;
+  std::uint32_t bad = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t bits;
+    std::memcpy(&bits, data + i, sizeof bits);
+    bad |= static_cast<std::uint32_t>((bits & kExponent) == kExponent);
+  }
+  if (bad == 0) return;
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(data[i]))
       throw Error(what + ": non-finite value at index " + std::to_string(i));

@@ -9,8 +9,34 @@
 
 namespace bevsim::agent {
 
+std::vector<Vec2> fit_waypoints_cubic(const std::array<float, 2 * kGptWaypoints>& waypoints,
+                                      double speed_mps) {
+  // Per axis, the residual after the fixed linear term (v0 t along x, nothing along y) is
+  // fitted by b t^2 + c t^3: one 40 x 2 least-squares problem with two right-hand sides.
+  Eigen::Matrix<double, kGptWaypoints, 2> basis;
+  Eigen::Matrix<double, kGptWaypoints, 2> target;
+  const double v0 = speed_mps;
+  for (int k = 0; k < kGptWaypoints; ++k) {
+    const double t = (k + 1) * kDecisionDt;
+    basis.row(k) << t * t, t * t * t;
+    target.row(k) << waypoints[2 * k] - v0 * t, waypoints[2 * k + 1];
+  }
+  const Eigen::Matrix<double, 2, 2> coeffs = basis.colPivHouseholderQr().solve(target);
+  const Eigen::Matrix<double, kGptWaypoints, 2> smooth = basis * coeffs;
+  std::vector<Vec2> fitted;
+  fitted.reserve(kGptWaypoints);
+  for (int k = 0; k < kGptWaypoints; ++k)
+    fitted.emplace_back(smooth(k, 0) + v0 * (k + 1) * kDecisionDt, smooth(k, 1));
+  return fitted;
+}
+
 GptPolicy::GptPolicy(const std::string& checkpoint_path, const GptRuntime& runtime)
-    : model_(GptModel::load(checkpoint_path, runtime)), checkpoint_hash_(file_hash(checkpoint_path)) {}
+    : model_(GptModel::load(checkpoint_path, runtime)), checkpoint_path_(checkpoint_path) {}
+
+const std::string& GptPolicy::checkpoint_hash() const {
+  if (!checkpoint_hash_) checkpoint_hash_ = file_hash(checkpoint_path_);
+  return *checkpoint_hash_;
+}
 
 void GptPolicy::begin_run(const RoadMap& map) {
   rasterizer_.emplace(map, bev_config_for_size(model_.config().bev_size));
@@ -21,30 +47,12 @@ void GptPolicy::begin_run(const RoadMap& map) {
 Decision GptPolicy::decide(const PolicyInput& input) {
   Decision decision;
   const Frame& now = input.history->back();
-  rasterizer_->full(now, now.ego.pose, bev_);
+  rasterizer_->full(now, now.ego.pose, bev_);  // into bev_'s buffer, kept from the last call
   std::array<float, kGptMotionDim> motion{};
   if (last_ego_) motion = ego_motion(*last_ego_, now.ego);
   const auto waypoints = model_.decide(bev_.data.data(), last_ego_ ? motion.data() : nullptr);
   last_ego_ = now.ego;
-  // The network's waypoints carry a few centimetres of jitter from one to the next, and their
-  // implied start speed need not be the ego's. At 0.1 s spacing either is metres per second
-  // squared of acceleration (and at low speed extreme curvature) that the planner would have to
-  // reject. So the plan keeps the network's shape as a least-squares fit p(t) = v0 t + b t^2 +
-  // c t^3 per axis, which starts at the ego with its actual velocity (v0 = (speed, 0) in the ego
-  // frame).
-  Eigen::Matrix<double, kGptWaypoints, 2> basis;
-  Eigen::Matrix<double, kGptWaypoints, 2> target;
-  const double v0 = now.ego.speed;
-  for (int k = 0; k < kGptWaypoints; ++k) {
-    const double t = (k + 1) * kDecisionDt;
-    basis.row(k) << t * t, t * t * t;
-    target.row(k) << waypoints[2 * k] - v0 * t, waypoints[2 * k + 1];
-  }
-  const Eigen::Matrix<double, 2, 2> coeffs = basis.colPivHouseholderQr().solve(target);
-  const Eigen::Matrix<double, kGptWaypoints, 2> smooth = basis * coeffs;
-  decision.waypoints_ego.reserve(kGptWaypoints);
-  for (int k = 0; k < kGptWaypoints; ++k)
-    decision.waypoints_ego.emplace_back(smooth(k, 0) + v0 * (k + 1) * kDecisionDt, smooth(k, 1));
+  decision.waypoints_ego = fit_waypoints_cubic(waypoints, now.ego.speed);
   decision.valid = true;
   check_decision(decision);  // a NaN out of the model becomes an invalid decision (the ego brakes)
   return decision;

@@ -10,6 +10,11 @@
 
 namespace bevsim::agent {
 
+namespace {
+// m, the farthest the ego may be from its route path (a lane and a half) and still follow it.
+constexpr double kMaxRouteOffsetM = 5.0;
+}  // namespace
+
 void IdmParams::validate() const {
   auto positive = [](double v, const char* field) {
     if (!std::isfinite(v) || v <= 0.0) throw Error(std::string("idm.") + field + ": must be a positive number");
@@ -25,177 +30,6 @@ void IdmParams::validate() const {
   positive(lookahead_m, "lookahead_m");
   positive(path_half_width_m, "path_half_width_m");
   positive(crossing_horizon_s, "crossing_horizon_s");
-}
-
-// ---- the route path ----
-
-Vec2 RoutePath::point_at(double s) const {
-  if (points.empty()) return {0.0, 0.0};
-  if (s <= 0.0) return points.front();
-  if (s >= arc.back()) {
-    // Past the end: extend along the last segment so that a plan never folds back.
-    const std::size_t n = points.size();
-    if (n < 2) return points.back();
-    const Vec2 d = (points[n - 1] - points[n - 2]).normalized();
-    return points.back() + (s - arc.back()) * d;
-  }
-  const auto it = std::upper_bound(arc.begin(), arc.end(), s);
-  const std::size_t i = static_cast<std::size_t>(it - arc.begin()) - 1;
-  const double seg = arc[i + 1] - arc[i];
-  const double u = seg > 1e-9 ? (s - arc[i]) / seg : 0.0;
-  return points[i] + u * (points[i + 1] - points[i]);
-}
-
-double RoutePath::speed_limit_at(double s) const {
-  if (limits.empty()) return 13.89;
-  const auto it = std::upper_bound(arc.begin(), arc.end(), s);
-  const std::size_t i = std::min(limits.size() - 1, static_cast<std::size_t>(std::max<long>(0, it - arc.begin() - 1)));
-  return limits[i];
-}
-
-std::pair<double, double> RoutePath::project(const Vec2& p, double s_min, double s_max) const {
-  double best_d2 = std::numeric_limits<double>::infinity(), best_s = 0.0, best_lat = 0.0;
-  // Segments are sorted by arc length: start at the first one that ends after s_min.
-  const auto first = std::upper_bound(arc.begin(), arc.end(), s_min);
-  const std::size_t start = first == arc.begin() ? 0 : static_cast<std::size_t>(first - arc.begin()) - 1;
-  for (std::size_t i = start; i + 1 < points.size() && arc[i] <= s_max; ++i) {
-    const Vec2 a = points[i], d = points[i + 1] - a;
-    const double len2 = d.squaredNorm();
-    const double u = len2 > 1e-12 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 q = a + u * d;
-    const double d2 = (p - q).squaredNorm();
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best_s = arc[i] + u * std::sqrt(len2);
-      const double cross = d.x() * (p - a).y() - d.y() * (p - a).x();
-      best_lat = (cross >= 0 ? 1.0 : -1.0) * std::sqrt(d2);
-    }
-  }
-  return {best_s, best_lat};
-}
-
-namespace {
-
-double distance_to_lane(const Lane& lane, const Vec2& p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < lane.centreline.size(); ++i) {
-    const Vec2 a = lane.centreline[i], d = lane.centreline[i + 1] - a;
-    const double len2 = d.squaredNorm();
-    const double u = len2 > 1e-12 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (p - (a + u * d)).norm());
-  }
-  return best;
-}
-
-// Follows internal lanes from `lane` until a lane on `edge`; returns the chain (without `lane`).
-std::vector<std::size_t> chain_to_edge(const RoadMap& map, std::size_t lane, const std::string& edge) {
-  // Breadth-first over successors, through internal lanes only.
-  std::vector<std::vector<std::size_t>> frontier = {{lane}};
-  for (int depth = 0; depth < 6 && !frontier.empty(); ++depth) {
-    std::vector<std::vector<std::size_t>> next;
-    for (const auto& chain : frontier) {
-      for (const std::string& succ : map.lanes[chain.back()].successors) {
-        const auto idx = map.lane_index(succ);
-        if (!idx) continue;
-        std::vector<std::size_t> grown = chain;
-        grown.push_back(*idx);
-        if (map.lanes[*idx].edge_id == edge) return {grown.begin() + 1, grown.end()};
-        if (map.lanes[*idx].internal) next.push_back(std::move(grown));
-      }
-    }
-    frontier = std::move(next);
-  }
-  return {};
-}
-
-}  // namespace
-
-RoutePath build_route_path(const RoadMap& map, const std::vector<std::string>& route, const Pose& start) {
-  std::map<std::string, std::vector<std::size_t>> lanes_of_edge;
-  for (std::size_t i = 0; i < map.lanes.size(); ++i)
-    if (map.lanes[i].drivable) lanes_of_edge[map.lanes[i].edge_id].push_back(i);
-
-  // The route edge the ego is on now: the closest lane among the route's edges, preferring one
-  // that points the way the ego faces.
-  std::size_t edge_pos = 0, current = SIZE_MAX;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t e = 0; e < route.size(); ++e) {
-    for (std::size_t li : lanes_of_edge[route[e]]) {
-      const Lane& lane = map.lanes[li];
-      double d = distance_to_lane(lane, start.position());
-      if (lane.centreline.size() >= 2) {
-        const Vec2 dir = lane.centreline.back() - lane.centreline.front();
-        if (dir.norm() > 1e-6 && dir.normalized().dot(start.heading()) < 0.0) d += 10.0;
-      }
-      if (d < best) {
-        best = d;
-        edge_pos = e;
-        current = li;
-      }
-    }
-  }
-  RoutePath path;
-  auto append_lane = [&](std::size_t li, double skip_m) {
-    const Lane& lane = map.lanes[li];
-    double walked = 0.0;
-    for (std::size_t i = 0; i < lane.centreline.size(); ++i) {
-      if (i > 0) walked += (lane.centreline[i] - lane.centreline[i - 1]).norm();
-      if (walked < skip_m && i + 1 < lane.centreline.size()) continue;
-      const Vec2 p = lane.centreline[i];
-      if (!path.points.empty() && (p - path.points.back()).norm() < 0.05) continue;
-      path.arc.push_back(path.points.empty() ? 0.0 : path.arc.back() + (p - path.points.back()).norm());
-      path.points.push_back(p);
-      path.lane_of_point.push_back(lane.id);
-      path.limits.push_back(lane.max_speed);
-    }
-    if (!path.arc.empty()) path.lane_ends.emplace_back(lane.id, path.arc.back());
-  };
-  if (current == SIZE_MAX) return path;
-  // Start a little behind the ego so that its projection is inside the path.
-  append_lane(current, 0.0);
-  for (std::size_t e = edge_pos; e + 1 < route.size(); ++e) {
-    std::vector<std::size_t> chain = chain_to_edge(map, current, route[e + 1]);
-    if (chain.empty()) {
-      // The lane has no connection to the next edge: move over to a sibling lane that has one.
-      for (std::size_t sibling : lanes_of_edge[route[e]]) {
-        chain = chain_to_edge(map, sibling, route[e + 1]);
-        if (!chain.empty()) {
-          // Merge over the last part of the current lane (skip its end, join the sibling's end).
-          const Lane& s = map.lanes[sibling];
-          const Vec2 end = s.centreline.back();
-          path.arc.push_back(path.arc.back() + (end - path.points.back()).norm());
-          path.points.push_back(end);
-          path.lane_of_point.push_back(s.id);
-          path.limits.push_back(s.max_speed);
-          path.lane_ends.emplace_back(s.id, path.arc.back());
-          break;
-        }
-      }
-    }
-    if (chain.empty()) break;  // the route cannot be followed further on this map
-    for (std::size_t li : chain) append_lane(li, 0.0);
-    current = chain.back();
-  }
-  return path;
-}
-
-std::vector<std::string> route_from_positions(const RoadMap& map, const std::vector<Vec2>& positions) {
-  std::vector<std::string> route;
-  for (const Vec2& p : positions) {
-    double best = std::numeric_limits<double>::infinity();
-    const Lane* closest = nullptr;
-    for (const Lane& lane : map.lanes) {
-      if (!lane.drivable || lane.internal) continue;
-      const double d = distance_to_lane(lane, p);
-      if (d < best) {
-        best = d;
-        closest = &lane;
-      }
-    }
-    if (closest && best < 0.5 * closest->width + 1.0 && (route.empty() || route.back() != closest->edge_id))
-      route.push_back(closest->edge_id);
-  }
-  return route;
 }
 
 // ---- the policy ----
@@ -216,6 +50,8 @@ Decision IdmPolicy::decide(const PolicyInput& input) {
     have_path_ = path_.points.size() >= 2;
     if (have_path_) near = path_.project(ego.pose.position());
   }
+  // A route whose closest lane is far away (the ego left it) is no path to follow.
+  if (have_path_ && std::abs(near.second) > kMaxRouteOffsetM) have_path_ = false;
   if (!have_path_) {
     decision.error = "idm: no route path near the ego";
     return decision;

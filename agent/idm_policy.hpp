@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/world/policy.hpp"
+#include "sim/world/route.hpp"
 
 namespace bevsim::agent {
 
@@ -30,29 +31,6 @@ struct IdmParams {
 
   void validate() const;  // throws bevsim::Error naming the field
 };
-
-// A path along lane centrelines with cumulative arc length.
-struct RoutePath {
-  Polyline points;
-  std::vector<double> arc;                 // arc[i]: m from points[0]
-  std::vector<std::string> lane_of_point;  // lane id each point belongs to
-  std::vector<std::pair<std::string, double>> lane_ends;  // (lane id, arc at its end)
-  double speed_limit_at(double s) const;
-  std::vector<double> limits;              // per point, m/s
-  Vec2 point_at(double s) const;           // clamped to [0, length]
-  double length() const { return arc.empty() ? 0.0 : arc.back(); }
-  // Arc length and lateral offset (positive left) of p's projection, over the segments that
-  // overlap the arc range [s_min, s_max] (the whole path by default).
-  std::pair<double, double> project(const Vec2& p, double s_min = -1e300, double s_max = 1e300) const;
-};
-
-// Builds the centreline path of `route` (edge ids) starting from the lane closest to `start`.
-// Lanes that the next edge cannot be reached from are left towards one that can.
-RoutePath build_route_path(const RoadMap& map, const std::vector<std::string>& route, const Pose& start);
-
-// The edges a driven path runs along (the closest drivable, non-internal lane of each position,
-// consecutive repeats removed): a navigation route for logs, which carry positions, not routes.
-std::vector<std::string> route_from_positions(const RoadMap& map, const std::vector<Vec2>& positions);
 
 class IdmPolicy final : public Policy {
  public:

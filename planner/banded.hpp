@@ -6,6 +6,11 @@
 // with row pivoting restricted to the band (LAPACK dgbtf2's scheme): U gets Lower + Upper
 // super-diagonals, L is kept as `Lower` multipliers per step. Cost: O(n Lower (Lower + Upper))
 // to factor and O(n (2 Lower + Upper)) per right-hand-side column to solve, with A or A^T.
+//
+// Speed: the steps whose band lies wholly inside the matrix (all but the last Lower + Upper)
+// run loops of compile-time length with no bounds tests; only the tail checks them. The raw
+// solves take a row-major n x Cols array, Cols a compile-time count, and allocate nothing;
+// the Eigen overloads are for tests and callers that hold an Eigen matrix.
 #pragma once
 
 #include <Eigen/Core>
@@ -35,9 +40,11 @@ class BandedLU {
     assert(n >= 0);
     n_ = n;
     factorized_ = false;
-    band_.assign(static_cast<size_t>(n) * kWidth, 0.0);
-    multipliers_.assign(static_cast<size_t>(n) * Lower, 0.0);
-    pivots_.assign(static_cast<size_t>(n), 0);
+    band_.resize(static_cast<size_t>(n) * kWidth);
+    std::fill(band_.begin(), band_.end(), 0.0);
+    multipliers_.resize(static_cast<size_t>(n) * Lower);
+    pivots_.resize(static_cast<size_t>(n));
+    inv_diagonal_.resize(static_cast<size_t>(n));
   }
 
   int size() const { return n_; }
@@ -49,96 +56,132 @@ class BandedLU {
     return band_[index(i, j)];
   }
 
+  // Row i from column i - Lower on (so row(i)[j - i + Lower] is entry (i, j)), for callers
+  // that fill whole rows; the same bounds as operator() apply to what they write.
+  double* row(int i) {
+    assert(!factorized_ && i >= 0 && i < n_);
+    return band_.data() + static_cast<size_t>(i) * kWidth;
+  }
+
   // Factorises in place. Returns false when a pivot is zero or not finite (a singular or
   // non-finite matrix); solve() and solve_transposed() must not be called then.
   bool factorize() {
-    constexpr int kRowStep = kWidth - 1;
-    for (int k = 0; k < n_; ++k) {
-      double* pk = diagonal(k);  // (k + di, k + dj) is pk[di * kRowStep + dj]
-      // Partial pivoting within the band keeps the elimination stable whatever the row order
-      // of the caller's equations (the free-acceleration rows have a zero on the diagonal).
-      int p = 0;
-      double best = std::abs(pk[0]);
-      for (int di = 1; di <= Lower; ++di) {
-        if (k + di >= n_) break;
-        const double v = std::abs(pk[di * kRowStep]);
-        if (v > best) {
-          best = v;
-          p = di;
-        }
-      }
-      pivots_[k] = k + p;
-      if (!(best > 0.0) || !std::isfinite(best)) return false;
-      if (p != 0) {
-        for (int dj = 0; dj <= kReach; ++dj) {
-          if (k + dj >= n_) break;
-          std::swap(pk[dj], pk[p * kRowStep + dj]);
-        }
-      }
-      const double inv_pivot = 1.0 / pk[0];
-      for (int di = 1; di <= Lower; ++di) {
-        if (k + di >= n_) break;
-        double* row_i = pk + di * kRowStep;
-        const double l = row_i[0] * inv_pivot;
-        multipliers_[k * Lower + di - 1] = l;
-        row_i[0] = 0.0;
-        for (int dj = 1; dj <= kReach; ++dj) {
-          if (k + dj >= n_) break;
-          row_i[dj] -= l * pk[dj];
-        }
-      }
+    // Steps whose rows k .. k+Lower and columns k .. k+kReach all exist take the unchecked path.
+    const int full = std::max(0, n_ - kReach - Lower);
+    int k = 0;
+    for (; k < full; ++k) {
+      if (!eliminate<true>(k)) return false;
+    }
+    for (; k < n_; ++k) {
+      if (!eliminate<false>(k)) return false;
     }
     factorized_ = true;
     return true;
   }
 
-  // Solves A X = B in place for every column of `b` (n rows; row-major storage is fastest).
-  template <typename Derived>
-  void solve(Eigen::MatrixBase<Derived>& b) const {
-    assert(factorized_ && b.rows() == n_);
+  // Solves A X = B in place; `b` is n x Cols, row-major (b[i * Cols + c]).
+  template <int Cols>
+  void solve(double* b) const {
+    assert(factorized_);
+    const int full = std::max(0, n_ - kReach - Lower);
     // Forward: the row swaps and L^-1, in the order they were made.
     for (int k = 0; k < n_; ++k) {
-      if (pivots_[k] != k) b.row(k).swap(b.row(pivots_[k]));
-      for (int di = 1; di <= Lower; ++di) {
-        if (k + di >= n_) break;
-        b.row(k + di) -= multipliers_[k * Lower + di - 1] * b.row(k);
+      double* bk = b + k * Cols;
+      if (pivots_[k] != k) {
+        double* bp = b + pivots_[k] * Cols;
+        for (int c = 0; c < Cols; ++c) std::swap(bk[c], bp[c]);
+      }
+      const double* l = multipliers_.data() + k * Lower;
+      if (k < full) {
+#pragma GCC unroll 8
+        for (int di = 1; di <= Lower; ++di) {
+          double* bi = bk + di * Cols;
+          for (int c = 0; c < Cols; ++c) bi[c] -= l[di - 1] * bk[c];
+        }
+      } else {
+        const int rows = std::min(Lower, n_ - 1 - k);
+        for (int di = 1; di <= rows; ++di) {
+          double* bi = bk + di * Cols;
+          for (int c = 0; c < Cols; ++c) bi[c] -= l[di - 1] * bk[c];
+        }
       }
     }
-    // Backward: U X = Y.
+    // Backward: U X = Y. The row sums run as a tree with the freshest unknown (k + 1) last, so
+    // that each row waits on the previous one for one multiply-subtract only, not for a chain of
+    // kReach of them.
     for (int k = n_ - 1; k >= 0; --k) {
       const double* pk = diagonal(k);
-      typename Derived::RowXpr row = b.row(k);
-      for (int dj = 1; dj <= kReach; ++dj) {
-        if (k + dj >= n_) break;
-        row -= pk[dj] * b.row(k + dj);
+      double* bk = b + k * Cols;
+      const double inv = inv_diagonal_[k];
+      if (k < full) {
+        for (int c = 0; c < Cols; ++c) {
+          const double* x = bk + c;
+          double far = 0.0;
+#pragma GCC unroll 16
+          for (int dj = 2; dj <= kReach; ++dj) far += pk[dj] * x[dj * Cols];
+          if (kReach >= 1) {
+            bk[c] = ((bk[c] - far) - pk[1] * x[Cols]) * inv;
+          } else {
+            bk[c] = (bk[c] - far) * inv;
+          }
+        }
+      } else {
+        const int reach = std::min(kReach, n_ - 1 - k);
+        for (int c = 0; c < Cols; ++c) {
+          const double* x = bk + c;
+          double far = 0.0;
+          for (int dj = 2; dj <= reach; ++dj) far += pk[dj] * x[dj * Cols];
+          const double near = reach >= 1 ? pk[1] * x[Cols] : 0.0;
+          bk[c] = ((bk[c] - far) - near) * inv;
+        }
       }
-      row /= pk[0];
     }
   }
 
-  // Solves A^T X = B in place, with the same factors (the adjoint solve of the gradients).
-  template <typename Derived>
-  void solve_transposed(Eigen::MatrixBase<Derived>& b) const {
-    assert(factorized_ && b.rows() == n_);
+  // Solves A^T X = B in place with the same factors (the adjoint solve of the gradients);
+  // `b` as in solve().
+  template <int Cols>
+  void solve_transposed(double* b) const {
+    assert(factorized_);
     constexpr int kRowStep = kWidth - 1;
     // A = M_0^-1 ... M_{n-1}^-1 U with M_k = L_k^-1 P_k, so A^T X = B is U^T Z = B followed
     // by X = M_0^T ... M_{n-1}^T Z: the forward steps undone in reverse order.
     for (int k = 0; k < n_; ++k) {
       const double* pk = diagonal(k);  // (k - dj, k) is pk[-dj * kRowStep]
-      typename Derived::RowXpr row = b.row(k);
-      for (int dj = 1; dj <= kReach; ++dj) {
-        if (k - dj < 0) break;
-        row -= pk[-dj * kRowStep] * b.row(k - dj);
+      double* bk = b + k * Cols;
+      const int reach = std::min(kReach, k);
+      for (int dj = 1; dj <= reach; ++dj) {
+        const double u = pk[-dj * kRowStep];
+        const double* bj = bk - dj * Cols;
+        for (int c = 0; c < Cols; ++c) bk[c] -= u * bj[c];
       }
-      row /= pk[0];
+      const double inv = inv_diagonal_[k];
+      for (int c = 0; c < Cols; ++c) bk[c] *= inv;
     }
     for (int k = n_ - 1; k >= 0; --k) {
-      for (int di = 1; di <= Lower; ++di) {
-        if (k + di >= n_) break;
-        b.row(k) -= multipliers_[k * Lower + di - 1] * b.row(k + di);
+      double* bk = b + k * Cols;
+      const double* l = multipliers_.data() + k * Lower;
+      const int rows = std::min(Lower, n_ - 1 - k);
+      for (int di = 1; di <= rows; ++di) {
+        const double* bi = bk + di * Cols;
+        for (int c = 0; c < Cols; ++c) bk[c] -= l[di - 1] * bi[c];
       }
-      if (pivots_[k] != k) b.row(k).swap(b.row(pivots_[k]));
+      if (pivots_[k] != k) {
+        double* bp = b + pivots_[k] * Cols;
+        for (int c = 0; c < Cols; ++c) std::swap(bk[c], bp[c]);
+      }
     }
+  }
+
+  // Eigen versions of the two solves, for any n-row matrix `b` (copied through a row-major
+  // buffer, so they allocate; the raw versions above do not).
+  template <typename Derived>
+  void solve(Eigen::MatrixBase<Derived>& b) const {
+    solve_eigen<false>(b);
+  }
+  template <typename Derived>
+  void solve_transposed(Eigen::MatrixBase<Derived>& b) const {
+    solve_eigen<true>(b);
   }
 
  private:
@@ -148,11 +191,71 @@ class BandedLU {
   double* diagonal(int k) { return band_.data() + index(k, k); }
   const double* diagonal(int k) const { return band_.data() + index(k, k); }
 
+  // Step k of the elimination: pivot among rows k .. k+Lower, swap, eliminate below.
+  // kFull: rows k+1 .. k+Lower and columns up to k+kReach all exist (no bounds tests).
+  template <bool kFull>
+  bool eliminate(int k) {
+    constexpr int kRowStep = kWidth - 1;
+    double* pk = diagonal(k);  // (k + di, k + dj) is pk[di * kRowStep + dj]
+    const int rows = kFull ? Lower : std::min(Lower, n_ - 1 - k);
+    const int reach = kFull ? kReach : std::min(kReach, n_ - 1 - k);
+    // Partial pivoting within the band keeps the elimination stable whatever the row order
+    // of the caller's equations (the free-acceleration rows have a zero on the diagonal).
+    int p = 0;
+    double best = std::abs(pk[0]);
+#pragma GCC unroll 8
+    for (int di = 1; di <= rows; ++di) {
+      const double v = std::abs(pk[di * kRowStep]);
+      if (v > best) {
+        best = v;
+        p = di;
+      }
+    }
+    pivots_[k] = k + p;
+    if (!(best > 0.0) || !std::isfinite(best)) return false;
+    if (p != 0) {
+      double* pp = pk + p * kRowStep;
+#pragma GCC unroll 16
+      for (int dj = 0; dj <= reach; ++dj) std::swap(pk[dj], pp[dj]);
+    }
+    const double inv_pivot = 1.0 / pk[0];
+    inv_diagonal_[k] = inv_pivot;
+    double* l = multipliers_.data() + k * Lower;
+    for (int di = 1; di <= rows; ++di) {
+      double* row_i = pk + di * kRowStep;
+      const double m = row_i[0] * inv_pivot;
+      l[di - 1] = m;
+      row_i[0] = 0.0;
+      if (m == 0.0) continue;  // the band is sparse: most of the structural entries are zero
+#pragma GCC unroll 16
+      for (int dj = 1; dj <= reach; ++dj) row_i[dj] -= m * pk[dj];
+    }
+    for (int di = rows + 1; di <= Lower; ++di) l[di - 1] = 0.0;
+    return true;
+  }
+
+  template <bool kTransposed, typename Derived>
+  void solve_eigen(Eigen::MatrixBase<Derived>& b) const {
+    assert(factorized_ && b.rows() == n_);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> buffer = b;
+    for (int c = 0; c < buffer.cols(); ++c) {
+      Eigen::VectorXd column = buffer.col(c);
+      if (kTransposed) {
+        solve_transposed<1>(column.data());
+      } else {
+        solve<1>(column.data());
+      }
+      buffer.col(c) = column;
+    }
+    b = buffer;
+  }
+
   int n_ = 0;
   bool factorized_ = false;
   std::vector<double> band_;         // n * kWidth: the band of A, then of U
   std::vector<double> multipliers_;  // n * Lower: step k's multipliers of rows k+1 .. k+Lower
   std::vector<int> pivots_;          // the row swapped with row k at step k
+  std::vector<double> inv_diagonal_;  // 1 / U(k, k)
 };
 
 }  // namespace bevsim::planner

@@ -2,13 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace bevsim::planner {
 namespace {
 
-// Relative slack of the knot checks, so that a solution exactly on a limit passes.
-constexpr double kLimitSlack = 1e-9;
+// m: waypoints this close to each other are a rest (a wait or a stop, see Planner::plan): at a
+// SUMO stop the positions repeat exactly, and 2 mm per 0.1 s tick is 0.02 m/s. Larger, it would
+// take the last creeping steps of a stop (0.2 m/s moves 2 cm a tick) for rest.
+constexpr double kStopRadius = 0.002;
+// m/s^2: a standing ego with a smaller (given) start acceleration can wait.
+constexpr double kRestAccel = 0.05;
 
 bool finite(const Eigen::Vector2d& v) { return v.allFinite(); }
 
@@ -18,17 +23,14 @@ std::string indexed(const char* field, size_t i, const char* why) {
   return out.str();
 }
 
-}  // namespace
-
-std::string Limits::validate() const {
-  if (!std::isfinite(v_max) || !(v_max > 0.0)) return "limits.v_max: must be finite and > 0";
-  if (!std::isfinite(a_max) || !(a_max > 0.0)) return "limits.a_max: must be finite and > 0";
-  if (!std::isfinite(steer_max) || !(steer_max > 0.0) || !(steer_max < M_PI / 2))
-    return "limits.steer_max: must be in (0, pi/2)";
-  if (!std::isfinite(wheelbase) || !(wheelbase > 0.0))
-    return "limits.wheelbase: must be finite and > 0";
-  return "";
+// The derivative at t2 of the quadratic through (t2 - h1 - h2, p0), (t2 - h1, p1), (t2, p2).
+Eigen::Vector2d quadratic_end_velocity(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                                       const Eigen::Vector2d& p2, double h2, double h1) {
+  return p2 * ((2.0 * h1 + h2) / (h1 * (h1 + h2))) - p1 * ((h1 + h2) / (h1 * h2)) +
+         p0 * (h1 / (h2 * (h1 + h2)));
 }
+
+}  // namespace
 
 std::string validate(const PlanRequest& request) {
   const size_t m = request.waypoints.size();
@@ -58,6 +60,8 @@ std::string validate(const PlanRequest& request) {
   }
   if (std::string why = request.limits.validate(); !why.empty()) return why;
   const FallbackOptions& fb = request.fallback;
+  if (!std::isfinite(fb.waypoint_tolerance) || !(fb.waypoint_tolerance >= 0.0))
+    return "fallback.waypoint_tolerance: must be finite and >= 0";
   for (size_t i = 0; i < fb.soft_weights.size(); ++i) {
     const double w = fb.soft_weights[i];
     if (!std::isfinite(w) || !(w > 0.0))
@@ -95,58 +99,43 @@ Eigen::Vector2d estimate_final_velocity(const std::vector<Eigen::Vector2d>& posi
   const Eigen::Vector2d& p1 = positions[n - 2];
   const double h1 = durations[n - 2];  // p1 -> p2
   if (n == 2) return (p2 - p1) / h1;
-  const Eigen::Vector2d& p0 = positions[n - 3];
-  const double h2 = durations[n - 3];  // p0 -> p1
-  // Derivative at the last node of the quadratic through (t2 - h1 - h2, p0), (t2 - h1, p1), (t2,
-  // p2).
-  return p2 * ((2.0 * h1 + h2) / (h1 * (h1 + h2))) - p1 * ((h1 + h2) / (h1 * h2)) +
-         p0 * (h1 / (h2 * (h1 + h2)));
+  return quadratic_end_velocity(positions[n - 3], p1, p2, durations[n - 3], h1);
+}
+
+void make_problem(const PlanRequest& request, double time_scale, MinJerkProblem* problem) {
+  const size_t m = request.waypoints.size();
+  problem->p0 = request.p0;
+  problem->v0 = request.v0;
+  problem->a0 = request.a0;
+  problem->a_final = request.a_final;
+  problem->soft_weight = 0.0;
+  problem->depart_heading.reset();
+  problem->waypoints = request.waypoints;  // copy-assignment reuses the capacity
+  if (request.durations.empty()) {
+    problem->durations.assign(m, request.dt_s * time_scale);
+  } else {
+    problem->durations = request.durations;
+    for (double& T : problem->durations) T *= time_scale;
+  }
+  if (request.v_final) {
+    problem->v_final = *request.v_final;
+    return;
+  }
+  // The initial position is the node before the first waypoint.
+  const std::vector<double>& T = problem->durations;
+  const std::vector<Eigen::Vector2d>& w = request.waypoints;
+  if (m == 1) {
+    problem->v_final = (w[0] - request.p0) / T[0];
+  } else {
+    const Eigen::Vector2d& before = m == 2 ? request.p0 : w[m - 3];
+    problem->v_final = quadratic_end_velocity(before, w[m - 2], w[m - 1], T[m - 2], T[m - 1]);
+  }
 }
 
 MinJerkProblem make_problem(const PlanRequest& request, double time_scale) {
   MinJerkProblem problem;
-  const size_t m = request.waypoints.size();
-  problem.p0 = request.p0;
-  problem.v0 = request.v0;
-  problem.a0 = request.a0;
-  problem.a_final = request.a_final;
-  problem.waypoints = request.waypoints;
-  problem.durations =
-      request.durations.empty() ? std::vector<double>(m, request.dt_s) : request.durations;
-  for (double& T : problem.durations) T *= time_scale;
-  if (request.v_final) {
-    problem.v_final = *request.v_final;
-  } else {
-    // The initial position is the node before the first waypoint.
-    std::vector<Eigen::Vector2d> nodes;
-    nodes.reserve(std::min<size_t>(m, 2) + 1);
-    if (m < 3) nodes.push_back(request.p0);
-    for (size_t i = m >= 3 ? m - 3 : 0; i < m; ++i) nodes.push_back(request.waypoints[i]);
-    const std::vector<double> gaps(problem.durations.end() - (nodes.size() - 1),
-                                   problem.durations.end());
-    problem.v_final = estimate_final_velocity(nodes, gaps);
-  }
+  make_problem(request, time_scale, &problem);
   return problem;
-}
-
-bool KnotReport::within(const Limits& limits) const {
-  return max_speed <= limits.v_max * (1.0 + kLimitSlack) &&
-         max_accel <= limits.a_max * (1.0 + kLimitSlack) &&
-         max_steer <= limits.steer_max * (1.0 + kLimitSlack);
-}
-
-KnotReport check_knots(const Trajectory& trajectory) {
-  KnotReport report;
-  FlatState state;
-  for (const Piece& piece : trajectory.pieces()) {
-    const double T = piece.duration;
-    const Eigen::Vector2d acc = piece.acceleration(T);
-    flat_state(piece.velocity(T), acc, piece.jerk(T), trajectory.wheelbase(), 0.0, &state);
-    report.max_speed = std::max(report.max_speed, state.v);
-    report.max_accel = std::max(report.max_accel, acc.norm());
-    report.max_steer = std::max(report.max_steer, std::abs(state.phi));
-  }
-  return report;
 }
 
 Trajectory braking_trajectory(const Eigen::Vector2d& p0, const Eigen::Vector2d& v0, double decel,
@@ -186,40 +175,141 @@ PlanResult Planner::plan(const PlanRequest& request) {
   if (!result.error.empty()) return result;
 
   const Limits& limits = request.limits;
-  const double theta0 = request.theta0 ? *request.theta0
-                        : request.v0.norm() >= kStandstillSpeed
-                            ? std::atan2(request.v0.y(), request.v0.x())
-                            : 0.0;
-  MinJerkSolver& solver = solver_;
-  // One rung of the ladder: solve, check the knots, keep the result when it is feasible.
-  auto attempt = [&](double time_scale, double soft_weight) {
-    MinJerkProblem problem = make_problem(request, time_scale);
-    problem.soft_weight = soft_weight;
+  const FallbackOptions& fallback = request.fallback;
+  const int M = static_cast<int>(request.waypoints.size());
+  const std::vector<Eigen::Vector2d>& w = request.waypoints;
+  auto duration = [&](int i) { return request.durations.empty() ? request.dt_s : request.durations[i]; };
+  double horizon = 0.0;
+  for (int i = 0; i < M; ++i) horizon += duration(i);
+  const double speed0 = request.v0.norm();
+  const double theta0 = request.theta0           ? *request.theta0
+                        : speed0 >= kStandstillSpeed ? std::atan2(request.v0.y(), request.v0.x())
+                                                     : 0.0;
+
+  // Rests, where the waypoints repeat (to within kStopRadius, and the tolerance): a quintic
+  // through repeated points rings, rolls backwards and turns the pose round, so a rest is a
+  // standing piece instead and the min-jerk part runs between the rests.
+  //  - A wait: the ego stands (and does not accelerate), and the first `first` waypoints stay
+  //    at p0. The min-jerk part starts from rest after them, as a departure.
+  //  - A stop: the waypoints from `stop` on stay at the last one, and the request does not ask
+  //    for motion at the end. The min-jerk part ends at rest at the last waypoint.
+  const double radius = std::min(kStopRadius, fallback.waypoint_tolerance);
+  int first = 0;
+  const bool may_wait = speed0 < kStandstillSpeed && (!request.a0 || request.a0->norm() < kRestAccel);
+  if (may_wait) {
+    while (first < M && (w[first] - request.p0).norm() <= radius) ++first;
+  }
+  if (first == M) {
+    // Standing, and asked to stand: nothing to solve.
+    Piece rest;
+    rest.duration = horizon;
+    rest.coeffs.col(0) = request.p0;
+    result.status = PlanStatus::ok;
+    result.trajectory = Trajectory({rest}, theta0, limits.wheelbase);
+    for (int i = 0; i < M; ++i)
+      result.max_deviation = std::max(result.max_deviation, (w[i] - request.p0).norm());
+    return result;
+  }
+  int stop = M - 1;
+  const bool may_stop = (!request.v_final || request.v_final->norm() < kStandstillSpeed) &&
+                        (!request.a_final || request.a_final->norm() == 0.0);
+  if (may_stop) {
+    while (stop > first && (w[stop - 1] - w[M - 1]).norm() <= radius) --stop;
+  }
+  const bool waits = first > 0;
+  const bool stops = stop < M - 1;
+  const int pieces = stop - first + 1;  // of the min-jerk part
+  const bool departure = speed0 < limits.creep_speed && pieces >= 2;
+  std::optional<Eigen::Vector2d> a0 = request.a0;
+  if (waits) a0.reset();  // the acceleration after a wait is free, like any other knot's
+  if (departure && a0) {
+    const Eigen::Vector2d heading(std::cos(theta0), std::sin(theta0));
+    a0 = heading * heading.dot(*a0);
+  }
+  // The deviation of the waypoints that the rests move onto p0 or the last waypoint.
+  double rest_deviation = 0.0;
+  for (int i = 0; i < first; ++i) rest_deviation = std::max(rest_deviation, (w[i] - request.p0).norm());
+  for (int i = stop; i < M; ++i) rest_deviation = std::max(rest_deviation, (w[i] - w[M - 1]).norm());
+
+  // One rung of the ladder: solve, check the knots (from the coefficients, without building a
+  // Trajectory), and keep the result when it is feasible.
+  auto attempt = [&](double time_scale, double soft_weight, bool at_first_rung) {
+    make_problem(request, time_scale, &problem_);
+    double wait = 0.0;
+    if (waits) {
+      for (int i = 0; i < first; ++i) wait += problem_.durations[i];
+      problem_.waypoints.erase(problem_.waypoints.begin(), problem_.waypoints.begin() + first);
+      problem_.durations.erase(problem_.durations.begin(), problem_.durations.begin() + first);
+      problem_.v0.setZero();
+    }
+    if (stops) {
+      problem_.waypoints.resize(pieces);
+      problem_.waypoints.back() = w[M - 1];  // stop at the last waypoint, which is hard
+      problem_.durations.resize(pieces);
+      // At rest at the end, with the acceleration free: SUMO's drivers brake at up to decel
+      // until the last step, and a zero end acceleration would have to undershoot and roll back.
+      problem_.v_final.setZero();
+      problem_.a_final.reset();
+    }
+    problem_.a0 = a0;
+    problem_.soft_weight = soft_weight;
+    if (departure) problem_.depart_heading = theta0;
     ++result.solves;
-    if (!solver.solve(problem)) return false;
-    Trajectory trajectory = solver.trajectory(theta0, limits.wheelbase);
-    if (!check_knots(trajectory).within(limits)) return false;
-    result.trajectory = std::move(trajectory);
-    result.cost = solver.jerk_cost();
+    if (!solver_.solve(problem_)) return false;
+    KnotReport knots;
+    Eigen::Vector2d heading(std::cos(theta0), std::sin(theta0));
+    double deviation = rest_deviation;
+    for (int i = 0; i < pieces; ++i) {
+      heading = knots.add(Piece{problem_.durations[i], solver_.coeffs(i)}, heading, limits);
+      // The knot position is where piece i+1 starts (the end of the last piece is hard).
+      if (i + 1 < pieces) {
+        const Eigen::Vector2d knot = solver_.coeffs(i + 1).col(0);
+        deviation = std::max(deviation, (knot - problem_.waypoints[i]).norm());
+      }
+    }
+    if (at_first_rung) result.hard_knots = knots;
+    if (!knots.within(limits)) return false;
+    std::vector<Piece> out(pieces + (waits ? 1 : 0) + (stops ? 1 : 0));
+    int k = 0;
+    if (waits) {
+      out[k].duration = wait;
+      out[k++].coeffs.col(0) = request.p0;
+    }
+    double moving = 0.0;
+    for (int i = 0; i < pieces; ++i) {
+      out[k++] = Piece{problem_.durations[i], solver_.coeffs(i)};
+      moving += problem_.durations[i];
+    }
+    if (stops) {
+      out[k].duration = std::max(horizon * time_scale - wait - moving, 1e-3);
+      out[k].coeffs.col(0) = w[M - 1];
+    }
+    result.trajectory = Trajectory(std::move(out), theta0, limits.wheelbase);
+    result.cost = solver_.jerk_cost();
     result.soft_weight = soft_weight;
     result.time_scale = time_scale;
+    result.max_deviation = deviation;
     return true;
   };
 
-  if (attempt(1.0, 0.0)) {
+  // (1) Hard waypoints.
+  if (attempt(1.0, 0.0, true)) {
     result.status = PlanStatus::ok;
     return result;
   }
-  for (double w : request.fallback.soft_weights) {
-    if (attempt(1.0, w)) {
-      result.status = PlanStatus::soft;
+  // (2) Soft waypoints, largest weight (smallest deviation) first.
+  for (double weight : fallback.soft_weights) {
+    if (attempt(1.0, weight, false)) {
+      result.status =
+          result.max_deviation <= fallback.waypoint_tolerance ? PlanStatus::ok : PlanStatus::soft;
       return result;
     }
   }
-  for (double f : request.fallback.stretch_factors) {
-    bool found = attempt(f, 0.0);
-    for (size_t k = 0; !found && k < request.fallback.soft_weights.size(); ++k) {
-      found = attempt(f, request.fallback.soft_weights[k]);
+  // (3) Stretched durations.
+  for (double f : fallback.stretch_factors) {
+    bool found = attempt(f, 0.0, false);
+    for (size_t k = 0; !found && k < fallback.soft_weights.size(); ++k) {
+      found = attempt(f, fallback.soft_weights[k], false);
     }
     if (found) {
       result.status = PlanStatus::stretched;
@@ -227,19 +317,14 @@ PlanResult Planner::plan(const PlanRequest& request) {
     }
   }
 
-  // (3) Nothing met the limits: stop straight ahead within a_max over at least the horizon.
-  double horizon = 0.0;
-  if (request.durations.empty()) {
-    horizon = request.dt_s * static_cast<double>(request.waypoints.size());
-  } else {
-    for (double T : request.durations) horizon += T;
-  }
+  // (4) Nothing met the limits: stop straight ahead at decel over at least the horizon.
   result.status = PlanStatus::infeasible;
   result.trajectory =
-      braking_trajectory(request.p0, request.v0, limits.a_max, horizon, theta0, limits.wheelbase);
+      braking_trajectory(request.p0, request.v0, limits.decel, horizon, theta0, limits.wheelbase);
   result.cost = result.trajectory.jerk_cost();
   result.soft_weight = 0.0;
   result.time_scale = 1.0;
+  result.max_deviation = std::numeric_limits<double>::infinity();
   return result;
 }
 

@@ -1,17 +1,42 @@
 // bevsim_planner's public entry: waypoints in, a dynamically feasible (or flagged) min-jerk
 // trajectory out. Pure math on Eigen; no I/O and nothing from sim/.
 //
-// plan() solves the min-jerk problem of planner/min_jerk.hpp with hard waypoints, then checks
-// the limits at the knots (the ends of the pieces; t = 0 is the ego's current state and is not
-// checked). When a limit is broken it falls back, in this order, and reports the step:
-//   ok          the hard-waypoint solution meets every limit;
-//   soft        (1) interior waypoints made soft, weights tried from the largest (closest to the
-//               waypoints) down; the end position and velocity stay hard;
-//   stretched   (2) all durations scaled by a factor > 1 (smallest first), hard waypoints, then
+// plan() solves the min-jerk problem of planner/min_jerk.hpp, then checks the limits of
+// planner/limits.hpp at the knots (the ends of the pieces; t = 0 is the ego's current state and
+// is not checked). It climbs a ladder of attempts and reports the rung that it used:
+//   ok          (1) the hard-waypoint solution meets every limit, or (2) a soft-waypoint one
+//               (interior waypoints soft, weights tried from the largest, the end position and
+//               velocity hard) meets them and passes within fallback.waypoint_tolerance of every
+//               waypoint: it is the request, up to what a tracking controller absorbs;
+//   soft        (2) the first soft solution that meets the limits passes farther than that;
+//   stretched   (3) all durations scaled by a factor > 1 (smallest first), hard waypoints, then
 //               soft ones at that factor; the trajectory then lasts longer than requested;
-//   infeasible  (3) nothing met the limits: a straight braking trajectory along the initial
-//               velocity at deceleration a_max down to standstill (waypoints ignored);
+//   infeasible  (4) nothing met the limits: a straight stop along the initial velocity at
+//               limits.decel, then standing still (waypoints ignored);
 //   invalid_input  the request failed validate(); `error` says why and nothing else is valid.
+// Why an `ok` may smooth: the waypoints of SUMO's own drivers are positions of a model that
+// moves in straight 0.1 s steps (Euler) along lane polylines, so their velocity jumps at every
+// step and kinks at every polyline vertex (a junction's lane has 5 points); the quintic through
+// them exactly swings at the step rate and breaks the limits of the very vType that drove
+// them. Cutting the polyline's corners by centimetres removes that and nothing else.
+//
+// Rests: waypoints that repeat (to within 2 mm, and the tolerance) are a rest, and a quintic
+// through repeated points rings, rolls backwards (the pose turns round) and rolls on past a stop
+// line. So the min-jerk part runs between the rests and standing pieces cover them:
+//   wait  the ego stands (|v0| < kStandstillSpeed, a0 below 0.05 m/s^2 or free) and the first
+//         waypoints stay at p0: it stands there, then leaves from rest (a departure);
+//   stop  the waypoints from some index on stay at the last one, and the request asks for no
+//         motion at the end (v_final and a_final empty or zero): the min-jerk part ends at rest
+//         on the last waypoint (free end acceleration: drivers brake until the last step),
+//         then it stands there;
+//   all   standing and asked to stand: a single standing piece, nothing solved (solves 0).
+//
+// Departure: when the min-jerk part starts slower than limits.creep_speed (and has >= 2
+// pieces), it is a departure along theta0 (MinJerkProblem::depart_heading): across the
+// heading, the start has no acceleration and no jerk, so the trajectory leaves along the
+// heading instead of towards the first waypoint's lateral noise; a given a0 keeps only its
+// component along the heading.
+//
 // Frame-agnostic: the runner passes world coordinates (m, m/s, rad).
 #pragma once
 
@@ -20,28 +45,24 @@
 #include <string>
 #include <vector>
 
+#include "planner/limits.hpp"
 #include "planner/min_jerk.hpp"
 #include "planner/trajectory.hpp"
 
 namespace bevsim::planner {
 
-// Dynamic limits of the ego, checked at every knot of the trajectory.
-struct Limits {
-  double v_max = 20.0;     // m/s, bound on the speed |p'|
-  double a_max = 4.0;      // m/s^2, bound on the acceleration vector |p''| (longitudinal + lateral)
-  double steer_max = 0.6;  // rad, bound on |phi| of the kinematic bicycle, in (0, pi/2)
-  double wheelbase = 2.7;  // m, bicycle wheelbase L used for phi
-
-  // Empty when valid, else "limits.<field>: why".
-  std::string validate() const;
-};
-
 // The fallback ladders of plan(), each tried in order.
 struct FallbackOptions {
-  // 1/s^5, the soft-waypoint weights of step (1), largest first. With 0.1 s pieces, 1e3 follows
-  // the waypoints within ~0.2 s of smoothing and 0.01 smooths over ~2 s.
-  std::vector<double> soft_weights = {1e3, 1e2, 1e1, 1.0, 0.1, 0.01};
-  // Dimensionless factors (> 1) applied to every duration in step (2), smallest first.
+  // m, >= 0: how far (at its knots) a smoothed trajectory may pass from the waypoints and still
+  // count as `ok`. SUMO draws a junction's lanes as polylines of 5 points (netconvert's
+  // --junctions.internal-link-detail), and the smooth path through such a 90 degree turn
+  // passes up to R (1 - cos(pi/16)) ~ 2% of its radius R from the corners: 0.2 m at R = 10 m.
+  // Rests (waypoints that repeat to within 2 mm, see plan()) use the smaller of the two.
+  double waypoint_tolerance = 0.2;
+  // 1/s^5, the soft-waypoint weights of rung (2), largest first. With 0.1 s pieces, 1e5 smooths
+  // a kink over ~0.2 s, 1e3 over ~0.4 s and 0.01 over ~2 s.
+  std::vector<double> soft_weights = {1e5, 1e4, 1e3, 1e2, 1e1, 1.0, 0.1, 0.01};
+  // Dimensionless factors (> 1) applied to every duration in rung (3), smallest first.
   std::vector<double> stretch_factors = {1.25, 1.5, 2.0, 3.0, 4.0};
 };
 
@@ -50,8 +71,8 @@ struct PlanRequest {
   Eigen::Vector2d v0 = Eigen::Vector2d::Zero();  // m/s, the ego's current velocity
   std::optional<Eigen::Vector2d> a0;  // m/s^2; when given the start acceleration is fixed to it
                                       // (replanning), else it is free
-  // rad, heading used while the trajectory starts at standstill; when empty, atan2(v0) if the
-  // ego moves, else 0.
+  // rad, the ego's heading: held while the trajectory stands still and the direction of a
+  // departure; when empty, atan2(v0) if the ego moves, else 0.
   std::optional<double> theta0;
   std::vector<Eigen::Vector2d> waypoints;  // m, >= 1; [i] is the position at the end of piece i
   std::vector<double> durations;  // s, one per waypoint (> 0); empty: every piece lasts dt_s
@@ -76,43 +97,47 @@ struct PlanResult {
   double cost = 0.0;         // m^2/s^5, the jerk cost J of `trajectory` (no soft penalty)
   double soft_weight = 0.0;  // 1/s^5, the weight of the solution; 0 when waypoints were hard
   double time_scale = 1.0;   // the stretch factor applied to the durations
-  int solves = 0;            // linear systems solved (1 when status is ok)
-  std::string error;         // why, when status is invalid_input
+  // m, the largest distance from the trajectory at the end of piece i (at the stretched time
+  // when stretched) to waypoints[i]: ~0 for hard waypoints, <= fallback.waypoint_tolerance for
+  // any `ok`; infinite when infeasible (the waypoints are ignored).
+  double max_deviation = 0.0;
+  // The knots of the first attempt, the hard-waypoint solution: what made the plan leave
+  // rung (1) (see KnotReport::violations); all zero when that solve failed, nothing was
+  // solved (standing) or the request was invalid.
+  KnotReport hard_knots;
+  int solves = 0;     // min-jerk solves (1 when the hard waypoints were ok, 0 when standing)
+  std::string error;  // why, when status is invalid_input
 
   bool valid() const { return status != PlanStatus::invalid_input; }
 };
 
 PlanResult plan(const PlanRequest& request);
 
-// plan() with a solver kept between calls, so that replanning every tick reuses its buffers
-// instead of allocating them (the closed-loop runner should keep one per ego). Not thread-safe:
-// one Planner per thread.
+// plan() with a solver kept between calls, so that replanning every tick reuses its buffers and,
+// while the durations do not change, its factorisation (the closed-loop runner should keep one
+// per ego). Only the returned trajectory is allocated: the solves and the knot checks are not.
+// Not thread-safe: one Planner per thread.
 class Planner {
  public:
   PlanResult plan(const PlanRequest& request);
 
  private:
   MinJerkSolver solver_;
+  MinJerkProblem problem_;  // the attempt being solved, rebuilt in place
 };
 
 // The min-jerk problem of `request` with every duration multiplied by time_scale (v_final is
-// re-estimated from the scaled durations when it is not given). The request must be valid.
+// re-estimated from the scaled durations when it is not given). Interior waypoints are hard and
+// there is no departure: plan() sets those per attempt. The request must be valid.
 MinJerkProblem make_problem(const PlanRequest& request, double time_scale = 1.0);
+// The same, into `problem`, reusing its storage.
+void make_problem(const PlanRequest& request, double time_scale, MinJerkProblem* problem);
 
 // Velocity at the last of `positions` (m) whose time gaps are `durations` (s,
 // durations[i] = time from positions[i] to positions[i+1]): the derivative of the quadratic
 // through the last three points, or the last difference when there are only two.
 Eigen::Vector2d estimate_final_velocity(const std::vector<Eigen::Vector2d>& positions,
                                         const std::vector<double>& durations);
-
-// The worst values over the knots t_1 .. t_M of a trajectory (t = 0 excluded).
-struct KnotReport {
-  double max_speed = 0.0;  // m/s
-  double max_accel = 0.0;  // m/s^2, |p''|
-  double max_steer = 0.0;  // rad, |phi| (0 where the speed is below kStandstillSpeed)
-  bool within(const Limits& limits) const;
-};
-KnotReport check_knots(const Trajectory& trajectory);
 
 // A straight stop from (p0, v0) at deceleration `decel` (m/s^2, > 0) that then stands still,
 // lasting at least `horizon_s`. Standing still from the start when |v0| is below

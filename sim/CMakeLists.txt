@@ -23,7 +23,7 @@ endfunction()
 add_library(bevsim_sim INTERFACE)
 
 bevsim_sim_component(world
-  SOURCES world.cpp events.cpp io.cpp policy.cpp results.cpp scenario.cpp
+  SOURCES world.cpp route.cpp events.cpp io.cpp policy.cpp results.cpp scenario.cpp
   PUBLIC_DEPS Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPS yaml-cpp)
 bevsim_sim_component(sumo
@@ -31,7 +31,7 @@ bevsim_sim_component(sumo
   PUBLIC_DEPS bevsim_sim_world
   PRIVATE_DEPS SUMO::libsumocpp SUMO::libtracicpp)
 bevsim_sim_component(bev
-  SOURCES rasterizer.cpp
+  SOURCES rasterizer.cpp kernels.cpp
   PUBLIC_DEPS bevsim_sim_world ${OpenCV_LIBS})
 bevsim_sim_component(score
   SOURCES scorer.cpp box2d_geometry.cpp metrics.cpp

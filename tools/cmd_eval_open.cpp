@@ -77,7 +77,7 @@ class OpenLoopPredictor {
       // The navigation route: the edges the logged ego drives along in this window.
       std::vector<Vec2> driven;
       for (const Frame& f : window) driven.push_back(f.ego.pose.position());
-      const std::vector<std::string> route = agent::route_from_positions(map, driven);
+      const std::vector<std::string> route = route_from_positions(map, driven);
       agent::IdmPolicy idm;
       idm.begin_run(map);
       return decide(idm, window, now, map, route);
@@ -141,7 +141,9 @@ int eval_command(const EvalArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   if (args.split != "val" && args.split != "all" && args.split != "train")
     throw Error("--split: must be val, train or all, not `" + args.split + "`");
+  check_policy_options(args.policy, 1);
   OpenLoopPredictor predictor(args.policy, args.device);
+  prepare_output_dir(args.out, "--out");
   agent::DatasetConfig config;
   config.context_steps = predictor.context(args.context);
   config.bev_size = predictor.bev_size(224);
@@ -232,13 +234,21 @@ const CommandRegistration registration(
       app.add_option("--data,-d", args->data, "log databases, comma-separated")->required();
       app.add_option("--split", args->split, "val, train or all")->capture_default_str();
       app.add_option("--out,-o", args->out, "output folder")->capture_default_str();
-      app.add_option("--context", args->context, "K frames of history for non-GPT policies (GPT: the model's)")
+      app.add_option("--context", args->context,
+                     "K frames of history for non-GPT policies (GPT: the model's)")
+          ->check(int_range(1, 1000))
           ->capture_default_str();
-      app.add_option("--stride", args->stride, "evaluate every n-th frame of a scene")->capture_default_str();
-      app.add_option("--val-fraction", args->val_fraction, "as in `bevsim train`")->capture_default_str();
+      app.add_option("--stride", args->stride, "evaluate every n-th frame of a scene")
+          ->check(int_range(1, 1000000))
+          ->capture_default_str();
+      app.add_option("--val-fraction", args->val_fraction, "as in `bevsim train`")
+          ->check(number_range(0.0, 1.0))
+          ->capture_default_str();
       app.add_option("--val-family", args->val_families, "as in `bevsim train`");
-      app.add_option("--max-samples", args->max_samples, "evaluate at most this many decisions (0 = all)");
-      app.add_option("--device", args->device, "torch device for gpt")->capture_default_str();
+      app.add_option("--max-samples", args->max_samples,
+                     "evaluate at most this many decisions (0 = all)")
+          ->check(int_range(0, 1000000000));
+      add_device_option(app, args->device, "torch device for gpt policies");
       return [args] { return eval_command(*args); };
     });
 

@@ -3,15 +3,21 @@
 //
 // Input:  {"initial": {"x", "y", "vx", "vy", optional "ax", "ay", "theta"},
 //          "waypoints": [[x, y], ...], "dt": 0.1, optional "final": {"vx", "vy"},
-//          "limits": {"v_max", "a_max", "steer_max", "wheelbase"}}
-//   waypoint i is the position at t = (i + 1) dt; the initial position is at t = 0.
+//          optional "limits": {any of "v_max", "accel", "decel", "emergency_decel",
+//                              "lat_accel", "steer_max", "wheelbase", "creep_speed"}}
+//   waypoint i is the position at t = (i + 1) dt; the initial position is at t = 0. A limit
+//   that is not given keeps planner::Limits' default (SUMO's default passenger vType); an
+//   unknown one is an error.
 // Output: {"status": "ok"|"soft"|"stretched"|"infeasible", "cost", "duration", "soft_weight",
-//          "time_scale", "samples": [{"t", "x", "y", "theta", "v", "a", "phi", "jerk"}, ...]}
+//          "time_scale", "max_deviation" (m, null when infeasible), "hard_violations" (why the
+//          hard-waypoint solution was not ok, "" when it was),
+//          "samples": [{"t", "x", "y", "theta", "v", "a", "phi", "jerk"}, ...]}
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "planner/planner.hpp"
 #include "sim/world/error.hpp"
@@ -89,11 +95,36 @@ class RequestReader {
                                         number(final_state, "vy", "final.vy"));
     }
 
-    const json& limits = object(doc, "limits", "limits");
-    request.limits.v_max = number(limits, "v_max", "limits.v_max");
-    request.limits.a_max = number(limits, "a_max", "limits.a_max");
-    request.limits.steer_max = number(limits, "steer_max", "limits.steer_max");
-    request.limits.wheelbase = number(limits, "wheelbase", "limits.wheelbase");
+    if (doc.contains("limits")) {
+      // The fields of planner::Limits, each optional (the units are in planner/limits.hpp).
+      static const std::pair<const char*, double planner::Limits::*> kFields[] = {
+          {"v_max", &planner::Limits::v_max},
+          {"accel", &planner::Limits::accel},
+          {"decel", &planner::Limits::decel},
+          {"emergency_decel", &planner::Limits::emergency_decel},
+          {"lat_accel", &planner::Limits::lat_accel},
+          {"steer_max", &planner::Limits::steer_max},
+          {"wheelbase", &planner::Limits::wheelbase},
+          {"creep_speed", &planner::Limits::creep_speed},
+      };
+      const json& limits = object(doc, "limits", "limits");
+      for (const auto& [key, value] : limits.items()) {
+        const std::string field = "limits." + key;
+        if (key == "a_max") {
+          fail(field, "no longer a limit: give accel, emergency_decel and lat_accel (m/s^2)");
+        }
+        bool known = false;
+        for (const auto& [name, member] : kFields) {
+          if (key != name) continue;
+          request.limits.*member = finite(value, field);
+          known = true;
+        }
+        if (!known) {
+          fail(field, "unknown; known: v_max, accel, decel, emergency_decel, lat_accel, "
+                      "steer_max, wheelbase, creep_speed");
+        }
+      }
+    }
 
     // Range checks (> 0, steer_max < pi/2, ...) live in one place, the planner's validate().
     if (const std::string why = planner::validate(request); !why.empty()) {
@@ -120,6 +151,12 @@ int run_plan(const std::string& in_path, const std::string& out_path, double sam
   out["duration"] = result.trajectory.duration();
   out["soft_weight"] = result.soft_weight;
   out["time_scale"] = result.time_scale;
+  if (std::isfinite(result.max_deviation)) {
+    out["max_deviation"] = result.max_deviation;
+  } else {
+    out["max_deviation"] = nullptr;
+  }
+  out["hard_violations"] = result.hard_knots.violations(request.limits);
   nlohmann::ordered_json samples = nlohmann::ordered_json::array();
   for (const planner::FlatState& s : result.trajectory.sample(sample_dt)) {
     samples.push_back({{"t", s.t},
@@ -147,7 +184,7 @@ const CommandRegistration reg(
       auto in_path = std::make_shared<std::string>();
       auto out_path = std::make_shared<std::string>();
       auto sample_dt = std::make_shared<double>(0.1);
-      app.add_option("--in", *in_path, "request JSON: initial state, waypoints, dt, limits")
+      app.add_option("--in", *in_path, "request JSON: initial state, waypoints, dt, [limits]")
           ->required();
       app.add_option("--out", *out_path, "where to write the trajectory JSON (default: stdout)");
       app.add_option("--sample-dt", *sample_dt, "sampling period of the output, s")

@@ -1,8 +1,10 @@
 // bevsim record: record SUMO runs of a suite as a SQLite driving log for training.
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 #include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
 #include "tools/command.hpp"
 #include "tools/record.hpp"
 #include "tools/workers.hpp"
@@ -18,25 +20,114 @@ struct RecordArgs {
   double duration_s = 0.0;
   int jobs = 1;
   double timeout_s = 1800.0;
+  bool resume = false;
 };
 
-// -j N: each worker process records one run into a part file of its own (libsumo holds one
-// simulation per process); the parent then appends the parts to the log in suite order, so the
-// log's content does not depend on N.
-int record_parallel(const RecordArgs& args, const Suite& suite, const RecordOptions& options) {
+const char* const kRecordFooter =
+    "A log holds each (scenario, seed) run once: record refuses a suite whose runs are partly in\n"
+    "--out already (a second copy would duplicate every scene), and --resume records only the\n"
+    "missing ones, e.g. after a record was killed. Runs are committed whole, in suite order, as\n"
+    "they finish; a killed record keeps the runs it committed. SIGINT or SIGTERM stops at once and\n"
+    "leaves no part files. Each run is recorded by a worker process into a part log\n"
+    "(<out>.part-<host>-<pid>/), appended to --out and removed; part folders of killed records are\n"
+    "removed by the next record into the same --out.";
+
+std::string join_first(const std::vector<std::string>& items, std::size_t most) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size() && i < most; ++i) out += (i ? ", " : "") + items[i];
+  if (items.size() > most) out += ", ... (" + std::to_string(items.size() - most) + " more)";
+  return out;
+}
+
+int record_command(const RecordArgs& args) {
+  namespace fs = std::filesystem;
   const auto t0 = std::chrono::steady_clock::now();
+  if (args.egos != "all" && args.egos != "ego") throw Error("--egos: must be `all` or `ego`, not `" + args.egos + "`");
+  Suite suite = load_suite(args.suite);
+  if (args.duration_s > 0.0)
+    for (SuiteItem& item : suite.items) item.scenario.duration_s = args.duration_s;
+  RecordOptions options;
+  options.all_egos = args.egos == "all";
+  options.min_scene_s = args.min_scene_s;
+
+  // Everything that can be refused is refused before any run starts.
+  prepare_output_file(args.out, "--out");
+  if (const int n = remove_stale_parts(args.out))
+    std::printf("record: removed %d part log(s) left next to %s by a killed record\n", n, args.out.c_str());
+  LogWriter writer = LogWriter::open(args.out);  // a file that is not a log fails here
+  const auto recorded = recorded_pairs(args.out);
+  std::vector<SuiteItem> todo;
+  std::vector<std::string> present;
+  for (const SuiteItem& item : suite.items) {
+    if (recorded.count({item.scenario.name, item.seed})) {
+      present.push_back(item.scenario.name + " seed " + std::to_string(item.seed));
+    } else {
+      todo.push_back(item);
+    }
+  }
+  if (!present.empty() && !args.resume)
+    throw Error("--out: " + args.out + " already holds " + std::to_string(present.size()) + " of the suite's " +
+                std::to_string(suite.items.size()) + " runs (" + join_first(present, 4) +
+                "); give --resume to record only the missing ones, or another --out (a second copy would "
+                "duplicate every scene)");
+  if (!present.empty() && !todo.empty())
+    std::printf("record: --resume: %zu of %zu runs are in %s already; recording the other %zu\n", present.size(),
+                suite.items.size(), args.out.c_str(), todo.size());
+  if (todo.empty()) {
+    std::printf("record: nothing to do, %s holds every run of the suite\n", args.out.c_str());
+    return 0;
+  }
+
+  // Each worker process records one run into a part log of its own (libsumo holds one simulation
+  // per process); the parent appends the parts in suite order as soon as every earlier run is in,
+  // so the log's content does not depend on -j, and a killed record loses only unfinished runs.
+  const std::string parts = part_folder(args.out);
+  prepare_output_dir(parts, "--out");
   auto part_of = [&](const SuiteItem& item) {
-    return args.out + ".part-" + item.scenario.name + "-s" + std::to_string(item.seed);
+    return parts + "/" + item.scenario.name + "-s" + std::to_string(item.seed) + ".db";
   };
   auto remove_part = [](const std::string& part) {
     for (const char* suffix : {"", "-wal", "-shm"}) std::remove((part + suffix).c_str());
   };
-  LogWriter writer = LogWriter::open(args.out);  // fails early on a bad output file
+  std::vector<ScenarioResult> finished(todo.size());
+  std::vector<bool> ready(todo.size(), false);
+  std::size_t appended = 0;
+  RecordStats total;
+  int failed = 0;
+  auto append_ready = [&] {
+    for (; appended < todo.size() && ready[appended]; ++appended) {
+      const ScenarioResult& r = finished[appended];
+      const std::string part = part_of(todo[appended]);
+      if (r.status == "ok") {
+        writer.append_log(part);
+        total.frames += r.ticks;
+        total.scenes += static_cast<long>(r.counters.at("scenes"));
+        total.scene_hours += r.counters.at("scene_hours");
+      } else {
+        ++failed;
+        std::fprintf(stderr, "record: %s seed %d failed: %s\n", r.name.c_str(), r.seed, r.error.c_str());
+      }
+      remove_part(part);
+    }
+  };
+
   WorkerOptions workers;
   workers.jobs = args.jobs;
   workers.timeout_s = args.timeout_s;
-  const std::vector<ScenarioResult> results = run_items(
-      suite.items,
+  workers.on_result = [&](std::size_t index, const ScenarioResult& r) {
+    finished[index] = r;
+    ready[index] = true;
+    append_ready();
+  };
+  workers.on_interrupt = [&] {
+    std::error_code ec;
+    fs::remove_all(parts, ec);
+    { LogWriter closing(std::move(writer)); }  // checkpoints the WAL: no -wal/-shm files left
+    std::fprintf(stderr, "record: %s holds the %zu run(s) committed before the stop; `--resume` records the rest\n",
+                 args.out.c_str(), present.size() + appended - static_cast<std::size_t>(failed));
+  };
+  run_items(
+      todo,
       [&](const SuiteItem& item) {
         remove_part(part_of(item));
         LogWriter part = LogWriter::open(part_of(item));
@@ -51,22 +142,9 @@ int record_parallel(const RecordArgs& args, const Suite& suite, const RecordOpti
         return r;
       },
       workers);
-  RecordStats total;
-  int failed = 0;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const std::string part = part_of(suite.items[i]);
-    if (results[i].status == "ok") {
-      writer.append_log(part);
-      total.frames += results[i].ticks;
-      total.scenes += static_cast<long>(results[i].counters.at("scenes"));
-      total.scene_hours += results[i].counters.at("scene_hours");
-    } else {
-      ++failed;
-      std::fprintf(stderr, "record: %s seed %d failed: %s\n", results[i].name.c_str(), results[i].seed,
-                   results[i].error.c_str());
-    }
-    remove_part(part);
-  }
+  append_ready();
+  std::error_code ec;
+  fs::remove_all(parts, ec);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("record: wrote %ld scenes (%.2f h of driving, %ld frames) to %s in %.1f s (%.0f frames/s, %d workers)%s\n",
               total.scenes, total.scene_hours, total.frames, args.out.c_str(), wall,
@@ -74,57 +152,25 @@ int record_parallel(const RecordArgs& args, const Suite& suite, const RecordOpti
   return failed > 0 ? 2 : 0;
 }
 
-int record_command(const RecordArgs& args) {
-  if (args.egos != "all" && args.egos != "ego") throw Error("--egos: must be `all` or `ego`, not `" + args.egos + "`");
-  Suite suite = load_suite(args.suite);
-  if (args.duration_s > 0.0)
-    for (SuiteItem& item : suite.items) item.scenario.duration_s = args.duration_s;
-  RecordOptions options;
-  options.all_egos = args.egos == "all";
-  options.min_scene_s = args.min_scene_s;
-  if (args.jobs > 1) return record_parallel(args, suite, options);
-  LogWriter writer = LogWriter::open(args.out);
-  const auto t0 = std::chrono::steady_clock::now();
-  RecordStats total;
-  int failed = 0;
-  for (std::size_t i = 0; i < suite.items.size(); ++i) {
-    const SuiteItem& item = suite.items[i];
-    try {
-      const RecordStats s = record_item(writer, item, options);
-      total.frames += s.frames;
-      total.scenes += s.scenes;
-      total.scene_hours += s.scene_hours;
-    } catch (const std::exception& e) {
-      ++failed;
-      std::fprintf(stderr, "record: %s seed %d failed: %s\n", item.scenario.name.c_str(), item.seed, e.what());
-    }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double eta = wall / static_cast<double>(i + 1) * static_cast<double>(suite.items.size() - i - 1);
-    std::fprintf(stderr, "\rrecord: %zu/%zu runs, %ld scenes, %.2f h, %.0f frames/s, ETA %.0f s   ", i + 1,
-                 suite.items.size(), total.scenes, total.scene_hours, total.frames / std::max(wall, 1e-9), eta);
-  }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::fprintf(stderr, "\n");
-  std::printf("record: wrote %ld scenes (%.2f h of driving, %ld frames) to %s in %.1f s (%.0f frames/s)%s\n",
-              total.scenes, total.scene_hours, total.frames, args.out.c_str(), wall,
-              total.frames / std::max(wall, 1e-9), failed ? ", some runs failed" : "");
-  return failed > 0 ? 2 : 0;
-}
-
 const CommandRegistration registration(
     "record", "Record a suite's SUMO runs (expert ego, reactive background) as a SQLite driving log",
     [](CLI::App& app) {
       auto args = std::make_shared<RecordArgs>();
-      app.add_option("suite", args->suite, "suite or scenario YAML")->required()->check(CLI::ExistingFile);
+      app.footer(kRecordFooter);
+      app.add_option("suite", args->suite, "suite or scenario YAML")->required()->check(existing_file());
       app.add_option("--out,-o", args->out, "log database (created, or appended to)")->capture_default_str();
       app.add_option("--egos", args->egos,
                      "all: every vehicle that stays long enough is an ego of its own scene; ego: the scenario's ego")
           ->capture_default_str();
-      app.add_option("--min-scene-s", args->min_scene_s, "drop scenes shorter than this, s")->capture_default_str();
-      app.add_option("--duration", args->duration_s, "override every scenario's duration, s");
-      app.add_option("-j,--jobs", args->jobs, "worker processes (each records into a part file, merged in order)")
-          ->check(CLI::PositiveNumber)->capture_default_str();
-      app.add_option("--timeout", args->timeout_s, "per-run wall-clock limit with -j, s")->capture_default_str();
+      app.add_option("--min-scene-s", args->min_scene_s, "drop scenes shorter than this, s")
+          ->check(number_range(0.0, kMaxScenarioDurationS, " s"))
+          ->capture_default_str();
+      add_duration_option(app, args->duration_s, "override every scenario's duration, s (0 = keep)");
+      add_jobs_option(app, args->jobs, "worker processes (each records into a part log, appended in suite order)");
+      add_timeout_option(app, args->timeout_s);
+      app.add_flag("--resume", args->resume,
+                   "record only the (scenario, seed) runs that --out does not hold yet (without it, record refuses "
+                   "a suite whose runs are partly in --out)");
       return [args] { return record_command(*args); };
     });
 

@@ -1,12 +1,13 @@
 // bevsim regress: run a suite and compare each scenario's metrics with a baseline.
 // bevsim merge: join shard results into one results.json.
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <set>
 
+#include "sim/loop/runner.hpp"
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
-#include "sim/loop/runner.hpp"
 #include "tools/command.hpp"
 #include "tools/common.hpp"
 #include "tools/mpi.hpp"
@@ -25,37 +26,64 @@ struct RegressArgs {
   std::string junit;
   std::string shard;
   std::string device = "cpu";
+  std::string background = "scenario";
   int jobs = 1;
   double timeout_s = 600.0;
   bool update_baseline = false;
+  bool allow_new = false;
 };
 
-nlohmann::json read_json(const std::string& path) {
-  try {
-    return nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error(path + ": not valid JSON: " + e.what());
-  }
+// Only the baseline entries of the (scenario, seed) pairs this run covers: with --shard the
+// other slices are not "missing".
+nlohmann::json baseline_for_items(nlohmann::json baseline, const std::vector<SuiteItem>& items) {
+  std::set<std::pair<std::string, int>> keep;
+  for (const SuiteItem& item : items) keep.emplace(item.scenario.name, item.seed);
+  nlohmann::json kept = nlohmann::json::array();
+  for (const auto& s : baseline["scenarios"])
+    if (keep.count({s["name"].get<std::string>(), s["seed"].get<int>()})) kept.push_back(s);
+  baseline["scenarios"] = kept;
+  return baseline;
 }
 
 int regress_command(const RegressArgs& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   Suite suite = load_suite(args.suite);
-  if (!args.shard.empty()) suite.items = shard_items(suite.items, args.shard);
+  const bool sharded = !args.shard.empty();
+  if (sharded) suite.items = shard_items(suite.items, args.shard);
+  if (args.baseline.empty())
+    throw Error(args.update_baseline
+                    ? "--update-baseline: give --baseline FILE to write"
+                    : "--baseline: required (or give --update-baseline to write one)");
+  if (args.update_baseline && sharded)
+    throw Error(
+        "--update-baseline: not with --shard, since the baseline would hold only one slice");
+  if (args.allow_new && args.update_baseline)
+    throw Error("--allow-new: only applies when comparing, not with --update-baseline");
   // Under mpirun each rank takes its deterministic slice; rank 0 merges and compares.
   const MpiWorld mpi = mpi_world();
   const std::vector<SuiteItem> all_items = suite.items;
   if (mpi.size > 1)
     suite.items = shard_items(suite.items, std::to_string(mpi.rank + 1) + "/" + std::to_string(mpi.size));
   const ToleranceTable tolerances = args.tolerance.empty() ? ToleranceTable{} : load_tolerances(args.tolerance);
-  nlohmann::json baseline;
-  if (!args.update_baseline) {
-    if (args.baseline.empty()) throw Error("--baseline: required (or give --update-baseline to write one)");
-    baseline = read_json(args.baseline);
-  }
   const std::string policy_name = make_policy(args.policy, args.device)->name();
+  check_policy_options(args.policy, 1);
+  // Everything that can be refused is refused before the suite runs.
+  nlohmann::json baseline;
+  if (args.update_baseline) {
+    prepare_output_file(args.baseline, "--baseline");
+  } else {
+    baseline = read_json_file(args.baseline, "baseline");
+    check_baseline(results_from_json(baseline, args.baseline), policy_name, suite.name,
+                   args.baseline);
+    if (sharded) baseline = baseline_for_items(baseline, all_items);
+  }
+  prepare_output_dir(args.out, "--out");
+  check_output_names(args.out, suite);
+  if (!args.junit.empty()) prepare_output_file(args.junit, "--junit");
+
   RunOptions options;
   options.keep_paths = true;
+  options.background = background_override(args.background);
   WorkerOptions workers;
   workers.jobs = args.jobs;
   workers.timeout_s = args.timeout_s;
@@ -78,9 +106,8 @@ int regress_command(const RegressArgs& args) {
     std::printf("regress: merged the results of %d MPI ranks\n", mpi.size);
   }
   const int failed = write_run_outputs(args.out, suite, policy_name, results, "regress", args.policy, wall_start);
-  const nlohmann::json current = read_json(args.out + "/results.json");
+  const nlohmann::json current = read_json_file(args.out + "/results.json", "results file");
   if (args.update_baseline) {
-    if (args.baseline.empty()) throw Error("--update-baseline: give --baseline FILE to write");
     if (failed > 0) {
       std::fprintf(stderr, "regress: %d scenario(s) failed; the baseline was not updated\n", failed);
       return 2;
@@ -89,28 +116,52 @@ int regress_command(const RegressArgs& args) {
     std::printf("regress: wrote baseline %s\n", args.baseline.c_str());
     return 0;
   }
-  const Comparison comparison = compare_results(baseline, current, tolerances);
+  CompareOptions compare;
+  compare.allow_new = args.allow_new;
+  compare.baseline_name = args.baseline;
+  const Comparison comparison = compare_results(baseline, current, tolerances, compare);
   std::printf("%s", format_comparison(comparison).c_str());
   if (!args.junit.empty()) write_file_atomic(args.junit, junit_xml(current, comparison, suite.name));
   return comparison.exit_code();
 }
 
+const char* const kGateRules =
+    "Exit codes:\n"
+    "  0  no finding\n"
+    "  1  a finding: a metric worse than its tolerance, a baseline scenario missing from the run, "
+    "a\n"
+    "     baseline metric missing from the results, or a scenario or metric the baseline lacks\n"
+    "     (new; --allow-new lists them without failing)\n"
+    "  2  an error: a scenario failed, or the baseline cannot gate this run (unreadable, no or\n"
+    "     another `format`, another policy or suite, no scenarios, a non-numeric metric, a failed\n"
+    "     scenario in it); bad options or input files\n"
+    "With --shard i/n only the baseline's scenarios of that slice are expected.";
+
 const CommandRegistration regress_registration(
     "regress",
-    "Run a suite and compare its metrics with a baseline (exit 0 ok, 1 regression, 2 errors)",
+    "Run a suite and compare its metrics with a baseline (exit 0 ok, 1 a finding, 2 an error)",
     [](CLI::App& app) {
       auto args = std::make_shared<RegressArgs>();
-      app.add_option("suite", args->suite, "suite or scenario YAML")->required()->check(CLI::ExistingFile);
+      app.footer(kGateRules);
+      app.add_option("suite", args->suite, "suite or scenario YAML")
+          ->required()
+          ->check(existing_file());
       app.add_option("--policy,-p", args->policy, std::string("policy: ") + policy_help())->capture_default_str();
       app.add_option("--baseline,-b", args->baseline, "baseline results.json to compare with (or to write)");
-      app.add_option("--tolerance,-t", args->tolerance, "tolerance YAML (default: abs 0.05, rel 5%)");
-      app.add_option("-j,--jobs", args->jobs, "worker processes")->check(CLI::PositiveNumber)->capture_default_str();
-      app.add_option("--timeout", args->timeout_s, "per-scenario wall-clock limit, s")->capture_default_str();
+      app.add_option("--tolerance,-t", args->tolerance,
+                     "tolerance YAML (default: abs 0.05, rel 5%)")
+          ->check(existing_file());
+      add_jobs_option(app, args->jobs, "worker processes");
+      add_timeout_option(app, args->timeout_s);
+      add_background_option(app, args->background);
       app.add_option("--out,-o", args->out, "output folder for results.json and run.json")->capture_default_str();
       app.add_option("--junit", args->junit, "also write a JUnit XML report here");
       app.add_option("--shard", args->shard, "run only the deterministic slice i/n (e.g. 2/4)");
-      app.add_option("--device", args->device, "torch device for gpt policies")->capture_default_str();
+      add_device_option(app, args->device, "torch device for gpt policies");
       app.add_flag("--update-baseline", args->update_baseline, "write the results as the new baseline (atomically)");
+      app.add_flag("--allow-new", args->allow_new,
+                   "scenarios and metrics that the baseline lacks are listed, not findings (a "
+                   "growing suite)");
       return [args] { return regress_command(*args); };
     });
 
@@ -123,11 +174,15 @@ const CommandRegistration merge_registration(
     "merge", "Join results.json files of shards (--shard i/n) into one, as a whole run would write it",
     [](CLI::App& app) {
       auto args = std::make_shared<MergeArgs>();
-      app.add_option("inputs", args->inputs, "results.json files")->required()->check(CLI::ExistingFile);
+      app.add_option("inputs", args->inputs, "results.json files")
+          ->required()
+          ->check(existing_file());
       app.add_option("--out,-o", args->out, "merged results.json")->capture_default_str();
       return [args] {
+        prepare_output_file(args->out, "--out");
         std::vector<std::pair<std::string, nlohmann::json>> docs;
-        for (const std::string& path : args->inputs) docs.emplace_back(path, read_json(path));
+        for (const std::string& path : args->inputs)
+          docs.emplace_back(path, read_json_file(path, "results file"));
         const nlohmann::json merged = merge_results(docs);
         write_file_atomic(args->out, dump_json(merged));
         std::printf("merge: wrote %s (%zu scenarios from %zu files)\n", args->out.c_str(),

@@ -6,8 +6,9 @@
 #include <opencv2/videoio.hpp>
 
 #include "sim/bev/rasterizer.hpp"
-#include "sim/world/error.hpp"
 #include "sim/loop/runner.hpp"
+#include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
 #include "sim/world/scenario.hpp"
 #include "tools/command.hpp"
 
@@ -28,9 +29,8 @@ int render_command(const RenderArgs& args) {
   namespace fs = std::filesystem;
   const Scenario scenario = load_scenario(args.scenario);
   const int seed = args.seed >= 0 ? args.seed : scenario.seed;
+  prepare_output_dir(args.out, "--out");
   std::error_code ec;
-  fs::create_directories(args.out, ec);
-  if (ec) throw Error(args.out + ": cannot create the output folder: " + ec.message());
 
   RunOptions options;
   options.duration_s = args.duration_s;
@@ -39,8 +39,8 @@ int render_command(const RenderArgs& args) {
 
   // The video goes to a temporary name with the same extension (the container is picked from
   // it) and is renamed into place once complete.
-  const std::string video_path = (fs::path(args.out) / (scenario.name + ".mp4")).string();
-  const std::string video_tmp = (fs::path(args.out) / ("." + scenario.name + ".tmp.mp4")).string();
+  const std::string video_path = path_inside(args.out, scenario.name + ".mp4");
+  const std::string video_tmp = path_inside(args.out, "." + scenario.name + ".tmp.mp4");
   std::unique_ptr<BevRasterizer> rasterizer;
   cv::VideoWriter writer;
   long tick = 0, written = 0;
@@ -84,17 +84,17 @@ const CommandRegistration registration(
       auto args = std::make_shared<RenderArgs>();
       app.add_option("scenario", args->scenario, "scenario YAML")
           ->required()
-          ->check(CLI::ExistingFile);
-      app.add_option("--out,-o", args->out, "output folder")->required();
+          ->check(existing_file());
+      app.add_option("--out,-o", args->out, "output folder (made if missing; must be writable)")
+          ->required();
       app.add_option("--every", args->every, "render every N-th tick")
-          ->check(CLI::PositiveNumber)
+          ->check(int_range(1, 1000000))
           ->capture_default_str();
       app.add_flag("--video", args->video, "also write DIR/<scenario>.mp4 (fourcc mp4v)");
-      app.add_option("--seed", args->seed, "SUMO seed (default: the scenario's)");
-      app.add_option("--duration", args->duration_s,
-                     "s of scenario clock (default: the scenario's)");
+      add_seed_option(app, args->seed, "SUMO seed (default: the scenario's)");
+      add_duration_option(app, args->duration_s, "s of scenario clock (default: the scenario's)");
       app.add_option("--scale", args->scale, "picture pixels per raster pixel")
-          ->check(CLI::Range(1, 16))
+          ->check(int_range(1, 16))
           ->capture_default_str();
       return [args] { return render_command(*args); };
     });

@@ -1,9 +1,10 @@
 // bevsim run: closed-loop runs of a scenario or a suite under one policy.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
-#include "sim/world/io.hpp"
 #include "sim/loop/runner.hpp"
+#include "sim/world/io.hpp"
 #include "tools/command.hpp"
 #include "tools/common.hpp"
 #include "tools/workers.hpp"
@@ -20,6 +21,7 @@ struct RunArgs {
   int decide_every = 1;
   bool gui = false;
   std::string device = "cpu";
+  std::string background = "scenario";
   int jobs = 1;
   double timeout_s = 600.0;
   std::string shard;
@@ -28,16 +30,27 @@ struct RunArgs {
 int run_command(const RunArgs& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   Suite suite = load_suite(args.input);
-  if (args.seed >= 0)
+  check_policy_options(args.policy, args.decide_every);
+  if (args.seed >= 0) {
+    // One seed for all: a suite's several seeds of a scenario become one item.
     for (SuiteItem& item : suite.items) item.seed = args.seed;
+    suite.items.erase(std::unique(suite.items.begin(), suite.items.end(),
+                                  [](const SuiteItem& a, const SuiteItem& b) {
+                                    return a.scenario.name == b.scenario.name && a.seed == b.seed;
+                                  }),
+                      suite.items.end());
+  }
   RunOptions options;
   options.duration_s = args.duration_s;
   options.decide_every = args.decide_every;
   options.gui = args.gui;
   options.keep_paths = true;
+  options.background = background_override(args.background);
 
   if (!args.shard.empty()) suite.items = shard_items(suite.items, args.shard);
   const std::string policy_name = make_policy(args.policy, args.device)->name();  // fails early on a bad name
+  prepare_output_dir(args.out, "--out");
+  check_output_names(args.out, suite);
   WorkerOptions workers;
   workers.jobs = args.jobs;
   workers.timeout_s = args.timeout_s;
@@ -51,18 +64,24 @@ const CommandRegistration registration(
     "run", "Run a scenario or suite in closed loop and write DIR/results.json and DIR/run.json",
     [](CLI::App& app) {
       auto args = std::make_shared<RunArgs>();
-      app.add_option("input", args->input, "scenario or suite YAML")->required()->check(CLI::ExistingFile);
+      app.add_option("input", args->input, "scenario or suite YAML")
+          ->required()
+          ->check(existing_file());
       app.add_option("--policy,-p", args->policy, std::string("policy: ") + policy_help())->capture_default_str();
-      app.add_option("--out,-o", args->out, "output folder")->capture_default_str();
-      app.add_option("--duration", args->duration_s, "override every scenario's duration, s (0 = keep)");
-      app.add_option("--seed", args->seed, "override every scenario's seed");
-      app.add_option("--decide-every", args->decide_every, "ticks between policy decisions")
-          ->check(CLI::PositiveNumber)->capture_default_str();
-      app.add_option("--device", args->device, "torch device for gpt policies: cpu or cuda")->capture_default_str();
-      app.add_option("-j,--jobs", args->jobs, "worker processes (libsumo runs one simulation per process)")
-          ->check(CLI::PositiveNumber)->capture_default_str();
-      app.add_option("--timeout", args->timeout_s, "per-scenario wall-clock limit, s; a hung scenario fails")
+      app.add_option("--out,-o", args->out, "output folder (made if missing; must be writable)")
           ->capture_default_str();
+      add_duration_option(app, args->duration_s,
+                          "override every scenario's duration, s (0 = keep)");
+      add_seed_option(app, args->seed, "override every scenario's seed");
+      app.add_option("--decide-every", args->decide_every,
+                     "ticks between policy decisions (gpt policies: 1 only)")
+          ->check(int_range(1, 1000))
+          ->capture_default_str();
+      add_device_option(app, args->device, "torch device for gpt policies");
+      add_jobs_option(app, args->jobs,
+                      "worker processes (libsumo runs one simulation per process)");
+      add_timeout_option(app, args->timeout_s);
+      add_background_option(app, args->background);
       app.add_option("--shard", args->shard, "run only the deterministic slice i/n of the suite (e.g. 2/4)");
       app.add_flag("--gui", args->gui, "show the closed-loop pass live in sumo-gui (needs a display)");
       return [args] { return run_command(*args); };

@@ -2,15 +2,20 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "agent/dataset.hpp"
 #include "agent/gpt.hpp"
 #include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
 #include "tools/command.hpp"
 #include "tools/common.hpp"
+#include "tools/workers.hpp"
 
 namespace bevsim::tools {
 namespace {
@@ -49,7 +54,53 @@ std::vector<agent::SampleRef> order_from(const std::vector<agent::SampleRef>& tr
   return order;
 }
 
+// Temporary files `<path>.tmp.<pid>` that write_file_atomic leaves when its process is killed
+// mid-write (a checkpoint takes a while to write): removed when that process is dead.
+void remove_stale_temporaries(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const std::string prefix = target.filename().string() + ".tmp.";
+  std::vector<fs::path> stale;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string pid = name.substr(prefix.size());
+    if (pid.empty() || pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (!process_alive(std::stoi(pid))) stale.push_back(it->path());
+  }
+  for (const fs::path& p : stale) {
+    std::error_code rm;
+    if (fs::remove(p, rm)) std::printf("train: removed %s, left by a killed train\n", p.string().c_str());
+  }
+}
+
+constexpr const char* kCurvesHeader = "step,split,total,decision_mse,prediction_mse,lr,samples_per_s";
+
+// The curves of a resumed run: the rows up to the checkpoint's step, as an uninterrupted run
+// would have them (a killed run may have logged steps after its last checkpoint).
+void truncate_curves(const std::string& csv_path, std::int64_t step) {
+  std::istringstream in(read_file(csv_path));
+  std::string line, kept = std::string(kCurvesHeader) + "\n";
+  while (std::getline(in, line)) {
+    char* end = nullptr;
+    const long long row_step = std::strtoll(line.c_str(), &end, 10);
+    if (end != line.c_str() && *end == ',' && row_step <= step) kept += line + "\n";
+  }
+  write_file_atomic(csv_path, kept);
+}
+
 int train_command(const TrainArgs& args) {
+  // SIGINT/SIGTERM from here on stop at the next step boundary, with a checkpoint.
+  const StopSignals stop;
+  // The outputs are checked before any work: a read-only folder fails now, not at the first save.
+  prepare_output_file(args.out, "--out");
+  if (!args.export_path.empty()) prepare_output_file(args.export_path, "--export");
+  const std::string csv_path = std::filesystem::path(args.out).replace_extension(".train.csv").string();
+  for (const std::string& path : {args.out, csv_path, args.export_path})
+    if (!path.empty()) remove_stale_temporaries(path);
+
   agent::GptConfig config = args.config.empty() ? agent::GptConfig::preset(args.preset)
                                                 : agent::load_gpt_config(args.config);
   config.validate();
@@ -79,13 +130,11 @@ int train_command(const TrainArgs& args) {
   if (args.resume && !resuming) std::printf("train: %s does not exist yet; starting fresh\n", args.out.c_str());
   if (resuming) std::printf("train: resuming %s at step %lld\n", args.out.c_str(), static_cast<long long>(trainer.step()));
 
-  const std::filesystem::path out_dir = std::filesystem::path(args.out).parent_path();
-  if (!out_dir.empty()) std::filesystem::create_directories(out_dir);
-  const std::string csv_path = std::filesystem::path(args.out).replace_extension(".train.csv").string();
   const bool csv_exists = resuming && std::filesystem::exists(csv_path);
+  if (csv_exists) truncate_curves(csv_path, trainer.step());
   std::ofstream csv(csv_path, resuming ? std::ios::app : std::ios::trunc);
   if (!csv) throw Error(csv_path + ": cannot write the training log");
-  if (!csv_exists) csv << "step,split,total,decision_mse,prediction_mse,lr,samples_per_s\n";
+  if (!csv_exists) csv << kCurvesHeader << "\n";
 
   // A fixed validation subset, the same at every evaluation.
   std::vector<agent::GptSample> val_batch;
@@ -127,7 +176,10 @@ int train_command(const TrainArgs& args) {
   agent::GptLosses window;
   int window_steps = 0;
   if (trainer.step() == 0) evaluate();
+  const std::int64_t start_step = trainer.step();
+  int stopped_by = 0;
   while (trainer.step() < args.steps) {
+    if ((stopped_by = StopSignals::received()) != 0) break;
     std::vector<agent::GptSample> batch = loader->next_batch(static_cast<std::size_t>(config.batch_size));
     if (batch.empty()) {  // the epoch is done: the next one, reshuffled
       loader = std::make_unique<agent::DatasetLoader>(
@@ -163,9 +215,21 @@ int train_command(const TrainArgs& args) {
     if (step % args.val_every == 0) evaluate();
     if (step % args.save_every == 0) trainer.save(args.out);
   }
+  if (!stopped_by) stopped_by = StopSignals::received();
+  if (stopped_by && trainer.step() == start_step) {
+    std::printf("train: stopped by %s before a step was trained; %s is unchanged\n", ::strsignal(stopped_by),
+                args.out.c_str());
+    return 0;
+  }
   trainer.save(args.out);
   std::printf("train: saved %s at step %lld; curves in %s\n", args.out.c_str(),
               static_cast<long long>(trainer.step()), csv_path.c_str());
+  if (stopped_by) {
+    std::printf("train: stopped by %s at step %lld of %ld; `--resume` continues from there%s\n",
+                ::strsignal(stopped_by), static_cast<long long>(trainer.step()), args.steps,
+                args.export_path.empty() ? "" : " (no --export was written)");
+    return 0;
+  }
   if (!args.export_path.empty()) {
     trainer.save(args.export_path, /*with_training_state=*/false);
     std::printf("train: exported the weights to %s\n", args.export_path.c_str());
@@ -173,27 +237,44 @@ int train_command(const TrainArgs& args) {
   return 0;
 }
 
+// The largest --steps (and --*-every) accepted: far beyond any run, far below overflow.
+constexpr long long kMaxSteps = 1000000000000LL;
+
+const char* const kTrainFooter =
+    "SIGINT or SIGTERM stops at the next step: train saves a checkpoint, prints the step and exits 0\n"
+    "(a second signal stops at once; the last checkpoint stays valid, as each is written\n"
+    "atomically). `--resume` continues from --out and trims <out>.train.csv to the checkpoint's\n"
+    "step, so the curves have one row per step.";
+
 const CommandRegistration registration(
     "train", "Pre-train the GPT agent on driving logs (paper loss, AdamW, linear warm-up)", [](CLI::App& app) {
       auto args = std::make_shared<TrainArgs>();
+      app.footer(kTrainFooter);
       app.add_option("--data,-d", args->data, "log databases from `bevsim record`, comma-separated")->required();
       app.add_option("--preset", args->preset, "model preset: tiny, small or paper")->capture_default_str();
       app.add_option("--config", args->config, "model YAML: `preset:` plus overrides of any field");
       app.add_option("--out,-o", args->out, "checkpoint (written atomically; curves go to <out>.train.csv)")
           ->capture_default_str();
-      app.add_option("--steps", args->steps, "train until this optimizer step")->capture_default_str();
+      app.add_option("--steps", args->steps, "train until this optimizer step")
+          ->check(int_range(1, kMaxSteps))->capture_default_str();
       app.add_flag("--resume", args->resume, "continue from --out exactly where it stopped");
       app.add_option("--export", args->export_path, "also write a weights-only copy here (for shipping)");
-      app.add_option("--val-every", args->val_every, "steps between validation passes")->capture_default_str();
-      app.add_option("--save-every", args->save_every, "steps between checkpoints")->capture_default_str();
-      app.add_option("--log-every", args->log_every, "steps between progress lines")->capture_default_str();
-      app.add_option("--val-samples", args->val_samples, "validation sequences per pass")->capture_default_str();
-      app.add_option("--stride", args->stride, "use every n-th end frame of a scene")->capture_default_str();
+      app.add_option("--val-every", args->val_every, "steps between validation passes")
+          ->check(int_range(1, kMaxSteps))->capture_default_str();
+      app.add_option("--save-every", args->save_every, "steps between checkpoints")
+          ->check(int_range(1, kMaxSteps))->capture_default_str();
+      app.add_option("--log-every", args->log_every, "steps between progress lines")
+          ->check(int_range(1, kMaxSteps))->capture_default_str();
+      app.add_option("--val-samples", args->val_samples, "validation sequences per pass (0 = no validation)")
+          ->check(int_range(0, 1000000))->capture_default_str();
+      app.add_option("--stride", args->stride, "use every n-th end frame of a scene")
+          ->check(int_range(1, 1000000))->capture_default_str();
       app.add_option("--val-fraction", args->val_fraction, "share of scenes held out for validation")
-          ->capture_default_str();
+          ->check(number_range(0.0, 1.0))->capture_default_str();
       app.add_option("--val-family", args->val_families, "scenario families held out entirely (repeatable)");
-      app.add_option("--loader-threads", args->loader_threads, "threads that rasterize samples")->capture_default_str();
-      app.add_option("--threads", args->torch_threads, "torch threads")->capture_default_str();
+      app.add_option("--loader-threads", args->loader_threads, "threads that rasterize samples")
+          ->check(int_range(1, 256))->capture_default_str();
+      app.add_option("--threads", args->torch_threads, "torch threads")->check(int_range(1, 1024))->capture_default_str();
       app.add_option("--seed", args->seed, "shuffling seed")->capture_default_str();
       app.add_option("--device", args->device, "cpu or cuda (with a CUDA build of libtorch)")->capture_default_str();
       return [args] { return train_command(*args); };

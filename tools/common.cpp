@@ -20,10 +20,14 @@
 
 namespace bevsim::tools {
 
-const char* policy_help() { return "expert (log replay), cv (constant velocity), idm, or gpt:<model.pt>"; }
+const char* policy_help() {
+  return "expert (log replay), track (the reference's next 4 s through the planner), cv (constant "
+         "velocity), idm, or gpt:<model.pt>";
+}
 
 std::unique_ptr<Policy> make_policy(const std::string& spec, const std::string& device) {
   if (spec == "expert") return std::make_unique<agent::ExpertReplayPolicy>();
+  if (spec == "track") return std::make_unique<agent::TrackPolicy>();
   if (spec == "cv") return std::make_unique<agent::ConstantVelocityPolicy>();
   if (spec == "idm") return std::make_unique<agent::IdmPolicy>();
   if (spec.rfind("gpt:", 0) == 0) {

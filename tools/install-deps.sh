@@ -6,6 +6,9 @@ set -euo pipefail
 packages=(
   # toolchain
   g++ cmake ninja-build git
+  # the `asan` preset (tools/test.sh): clang, and compiler-rt for its ASan, UBSan and libFuzzer
+  # runtimes (libFuzzer itself is libclang_rt.fuzzer, in libclang-rt-14-dev)
+  clang libclang-rt-14-dev
   # SUMO (libsumo/libtraci, netgenerate, randomTrips) and Python for SUMO's tools
   sumo sumo-tools python3
   # libraries

@@ -1,11 +1,19 @@
-// bevsim: command-line entry point. Subcommands live in tools/cmd_*.cpp.
+// bevsim: command-line entry point, the subcommand registry and the shared option checks of
+// tools/command.hpp. Subcommands live in tools/cmd_*.cpp.
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
+#include <new>
+#include <sstream>
 
 #include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
 #include "tools/command.hpp"
 
 namespace bevsim::tools {
@@ -18,11 +26,159 @@ std::map<std::string, Entry>& registry() {
   static std::map<std::string, Entry> commands;
   return commands;
 }
+
+std::string plain(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// A validator of the finite numbers that `accept` takes; its message and help name `range`.
+CLI::Validator number_validator(const std::string& range, std::function<bool(double)> accept) {
+  return CLI::Validator(
+      [range, accept](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        const bool ok = !text.empty() && *end == '\0' && std::isfinite(v) && accept(v);
+        return ok ? "" : "must be " + range + ", not `" + text + "`";
+      },
+      range);
+}
+
+// A command line names commands before any option: the first word that is not an option must be
+// a command of the app reached so far (`bevsim finetune --help` would otherwise print the main
+// help and exit 0). Only apps without positionals and without value options are walked, so a
+// word there cannot be an option's value.
+std::string unknown_command(const CLI::App& app, int argc, char** argv) {
+  const CLI::App* current = &app;
+  std::string path = "bevsim";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.empty() || arg[0] == '-') continue;
+    const auto subs = current->get_subcommands([](const CLI::App*) { return true; });
+    if (subs.empty()) return "";
+    const CLI::App* next = nullptr;
+    for (const CLI::App* sub : subs)
+      if (sub->check_name(arg)) next = sub;
+    if (!next) {
+      std::string names;
+      for (const CLI::App* sub : subs) names += (names.empty() ? "" : ", ") + sub->get_name();
+      return "unknown command `" + path + " " + arg + "`; the commands are: " + names;
+    }
+    current = next;
+    path += " " + arg;
+  }
+  return "";
+}
 }  // namespace
 
 CommandRegistration::CommandRegistration(const std::string& name, const std::string& description,
                                          CommandSetup setup) {
   registry()[name] = Entry{description, std::move(setup)};
+}
+
+CLI::Validator int_range(long long lo, long long hi) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        errno = 0;
+        char* end = nullptr;
+        const long long v = std::strtoll(text.c_str(), &end, 10);
+        if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi)
+          return "must be an integer in " + range + ", not `" + text + "`";
+        return "";
+      },
+      "in " + range);
+}
+
+CLI::Validator number_range(double lo, double hi, const std::string& unit) {
+  return number_validator("a number in [" + plain(lo) + ", " + plain(hi) + "]" + unit,
+                          [lo, hi](double v) { return v >= lo && v <= hi; });
+}
+
+CLI::Validator existing_file() {
+  return CLI::Validator(
+      [](std::string& path) -> std::string {
+        std::error_code ec;
+        if (!std::filesystem::exists(path, ec)) return "no such file: " + path;
+        if (std::filesystem::is_directory(path, ec)) return "is a folder, not a file: " + path;
+        return "";
+      },
+      "FILE");
+}
+
+void add_jobs_option(CLI::App& app, int& jobs, const std::string& what) {
+  app.add_option("-j,--jobs", jobs, what)->check(int_range(1, 1024))->capture_default_str();
+}
+
+void add_timeout_option(CLI::App& app, double& timeout_s) {
+  app.add_option("--timeout", timeout_s,
+                 "per-scenario wall-clock limit, s; a hung scenario fails (0 = no limit)")
+      ->check(number_range(0.0, 7 * 24 * 3600.0, " s"))
+      ->capture_default_str();
+}
+
+void add_seed_option(CLI::App& app, int& seed, const std::string& what) {
+  app.add_option("--seed", seed, what)->check(int_range(0, 2147483647));
+}
+
+void add_duration_option(CLI::App& app, double& duration_s, const std::string& what) {
+  app.add_option("--duration", duration_s, what)
+      ->check(number_validator(
+          "0 or in [0.1, " + plain(kMaxScenarioDurationS) + "] s (at least a tick)",
+          [](double v) { return v == 0.0 || (v >= 0.1 && v <= kMaxScenarioDurationS); }));
+}
+
+void add_device_option(CLI::App& app, std::string& device, const std::string& what) {
+  app.add_option("--device", device, what + ": cpu, cuda or cuda:N")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            const bool cuda_n = text.rfind("cuda:", 0) == 0 && text.size() > 5 &&
+                                text.find_first_not_of("0123456789", 5) == std::string::npos;
+            return text == "cpu" || text == "cuda" || cuda_n
+                       ? ""
+                       : "must be cpu, cuda or cuda:N, not `" + text + "`";
+          },
+          "cpu|cuda|cuda:N"))
+      ->capture_default_str();
+}
+
+void add_background_option(CLI::App& app, std::string& background) {
+  app.add_option("--background", background,
+                 "background traffic: scenario (each scenario's own), reactive, or replay (every "
+                 "background actor replays the reference pass)")
+      ->check(CLI::IsMember({"scenario", "reactive", "replay"}))
+      ->capture_default_str();
+}
+
+std::optional<Background> background_override(const std::string& background) {
+  if (background == "reactive") return Background::reactive;
+  if (background == "replay") return Background::replay;
+  return std::nullopt;
+}
+
+void check_policy_options(const std::string& policy_spec, int decide_every) {
+  if (policy_spec.rfind("gpt:", 0) != 0) return;
+  const std::string model = policy_spec.substr(4);
+  std::error_code ec;
+  if (model.empty())
+    throw Error("--policy: `gpt:` needs a model file, e.g. gpt:agent/models/bevgpt-small.pt");
+  if (!std::filesystem::exists(model, ec))
+    throw Error("--policy: " + model + ": no such model file");
+  if (std::filesystem::is_directory(model, ec))
+    throw Error("--policy: " + model + ": is a folder, not a model checkpoint");
+  if (decide_every != 1)
+    throw Error(
+        "--decide-every: a gpt policy decides every tick (its model reads one token pair per "
+        "tick), so "
+        "only 1 is accepted with it, not " +
+        std::to_string(decide_every));
+}
+
+void check_output_names(const std::string& out, const Suite& suite) {
+  for (const SuiteItem& item : suite.items)
+    path_inside(out,
+                "trajectories/" + item.scenario.name + "-s" + std::to_string(item.seed) + ".json");
 }
 
 }  // namespace bevsim::tools
@@ -43,6 +199,10 @@ int main(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(name, entry.description);
     actions[sub] = entry.setup(*sub);
   }
+  if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {
+    std::fprintf(stderr, "bevsim: error: %s\nRun `bevsim --help` for the list.\n", unknown.c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -52,10 +212,13 @@ int main(int argc, char** argv) {
     if (!sub->parsed()) continue;
     try {
       return action();
-    } catch (const bevsim::Error& e) {
-      std::fprintf(stderr, "bevsim: error: %s\n", e.what());
+    } catch (const std::bad_alloc&) {
+      std::fprintf(
+          stderr,
+          "bevsim: error: out of memory (does an option ask for too many samples or steps?)\n");
       return 2;
     } catch (const std::exception& e) {
+      // bevsim::Error and the rest: the message names what went wrong.
       std::fprintf(stderr, "bevsim: error: %s\n", e.what());
       return 2;
     }

@@ -1,9 +1,12 @@
 #include "tools/record.hpp"
 
+#include <filesystem>
 #include <map>
+#include <vector>
 
-#include "sim/world/io.hpp"
 #include "sim/loop/runner.hpp"
+#include "sim/world/io.hpp"
+#include "tools/workers.hpp"
 
 namespace bevsim::tools {
 
@@ -50,6 +53,40 @@ RecordStats record_item(LogWriter& writer, const SuiteItem& item, const RecordOp
     throw;
   }
   return stats;
+}
+
+std::set<std::pair<std::string, std::int64_t>> recorded_pairs(const std::string& path) {
+  std::set<std::pair<std::string, std::int64_t>> pairs;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return pairs;
+  for (const SceneMeta& scene : LogReader::open(path).scenes()) pairs.emplace(scene.scenario, scene.seed);
+  return pairs;
+}
+
+std::string part_folder(const std::string& out) { return out + ".part-" + scratch_tag(); }
+
+int remove_stale_parts(const std::string& out) {
+  namespace fs = std::filesystem;
+  const fs::path target(out);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const std::string prefix = target.filename().string() + ".part-";
+  std::vector<fs::path> stale;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    // A folder is this version's, tagged with its owner; a plain file is an older version's part.
+    std::error_code kind;
+    if (it->is_directory(kind) && !stale_scratch(name.substr(prefix.size()))) continue;
+    stale.push_back(it->path());
+  }
+  int removed = 0;
+  for (const fs::path& p : stale) {
+    std::error_code rm;
+    fs::remove_all(p, rm);
+    if (!rm) ++removed;
+  }
+  return removed;
 }
 
 }  // namespace bevsim::tools

@@ -1,7 +1,10 @@
 // Recording SUMO runs as driving logs (`bevsim record`).
 #pragma once
 
+#include <cstdint>
+#include <set>
 #include <string>
+#include <utility>
 
 #include "sim/log/log.hpp"
 #include "sim/world/scenario.hpp"
@@ -22,5 +25,18 @@ struct RecordStats {
 // Runs one scenario (expert ego, reactive background) and writes it to `writer` as one run,
 // committed whole or not at all, with one scene per ego.
 RecordStats record_item(LogWriter& writer, const SuiteItem& item, const RecordOptions& options);
+
+// The (scenario, seed) pairs of the runs in the log at `path` that hold at least one scene; empty
+// when the file does not exist. (A run without scenes is invisible to LogReader, so a re-run
+// records it again: it adds frames but no training sample.)
+std::set<std::pair<std::string, std::int64_t>> recorded_pairs(const std::string& path);
+
+// The scratch folder of this process's part logs: `<out>.part-<host>-<pid>`.
+std::string part_folder(const std::string& out);
+
+// Removes what killed `record` processes left next to `out`: part folders `<out>.part-<host>-<pid>`
+// whose process is dead (on this host), and part files `<out>.part-<name>-s<seed>[-wal|-shm]` of
+// bevsim versions before part folders. Returns how many it removed.
+int remove_stale_parts(const std::string& out);
 
 }  // namespace bevsim::tools

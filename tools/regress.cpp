@@ -1,7 +1,5 @@
 #include "tools/regress.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -10,6 +8,7 @@
 
 #include "sim/world/error.hpp"
 #include "sim/world/results.hpp"
+#include "sim/world/yaml_file.hpp"
 #include "tools/common.hpp"
 
 namespace bevsim::tools {
@@ -36,44 +35,31 @@ bool wildcard_match(const std::string& pattern, const std::string& text) {
   return p == pattern.size();
 }
 
-std::string scenario_key(const nlohmann::json& s) {
-  return s.at("name").get<std::string>() + " seed=" + std::to_string(s.at("seed").get<int>());
+std::string scenario_key(const std::string& name, int seed) {
+  return name + " seed=" + std::to_string(seed);
 }
+std::string scenario_key(const ScenarioResult& r) { return scenario_key(r.name, r.seed); }
 
-std::map<std::string, nlohmann::json> by_scenario(const nlohmann::json& doc, const char* what) {
-  std::map<std::string, nlohmann::json> out;
-  if (!doc.is_object() || !doc.contains("scenarios") || !doc["scenarios"].is_array())
-    throw Error(std::string(what) + ": not a bevsim results document (no `scenarios` array)");
-  for (const auto& s : doc["scenarios"]) {
-    if (!s.contains("name") || !s.contains("seed")) throw Error(std::string(what) + ": a scenario lacks name or seed");
-    out[scenario_key(s)] = s;
-  }
+std::map<std::string, const ScenarioResult*> by_key(const ResultsDocument& doc) {
+  std::map<std::string, const ScenarioResult*> out;
+  for (const ScenarioResult& r : doc.scenarios) out[scenario_key(r)] = &r;
   return out;
 }
 
-Tolerance read_tolerance(const std::string& file, const YAML::Node& node, const std::string& field, Tolerance t) {
-  auto fail = [&](const YAML::Node& at, const std::string& f, const std::string& why) {
-    throw Error(file + ":" + std::to_string(at.Mark().line + 1) + ": " + f + ": " + why);
-  };
-  if (!node.IsMap()) fail(node, field, "expected {abs, rel, better}");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    if (key == "abs" || key == "rel") {
-      double v = 0.0;
-      try {
-        v = kv.second.as<double>();
-      } catch (const YAML::Exception&) {
-        fail(kv.second, field + "." + key, "expected a number");
-      }
-      if (!std::isfinite(v) || v < 0.0) fail(kv.second, field + "." + key, "must be >= 0");
-      (key == "abs" ? t.abs : t.rel) = v;
-    } else if (key == "better") {
-      const std::string b = kv.second.as<std::string>();
-      if (b != "higher" && b != "lower") fail(kv.second, field + ".better", "must be `higher` or `lower`");
-      t.higher_is_better = b == "higher";
-    } else {
-      fail(kv.first, field + "." + key, "unknown field");
-    }
+Tolerance read_tolerance(const YamlReader& r, const std::string& field, Tolerance t) {
+  r.require_map(field);
+  r.only_keys({"abs", "rel", "better"}, field + ".");
+  for (const char* key : {"abs", "rel"}) {
+    if (!r.has(key)) continue;
+    const double v = r.get<double>(key, field + "." + key, 0.0);
+    if (v < 0.0) r.fail(r.at(key), field + "." + key, "must be >= 0, not " + r.at(key).Scalar());
+    (std::string(key) == "abs" ? t.abs : t.rel) = v;
+  }
+  if (r.has("better")) {
+    const std::string b = r.get<std::string>("better", field + ".better", "");
+    if (b != "higher" && b != "lower")
+      r.fail(r.at("better"), field + ".better", "must be `higher` or `lower`, not `" + b + "`");
+    t.higher_is_better = b == "higher";
   }
   return t;
 }
@@ -94,31 +80,24 @@ Tolerance ToleranceTable::for_metric(const std::string& key) const {
 }
 
 ToleranceTable load_tolerances(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw Error(path + ": cannot read file");
-  } catch (const YAML::ParserException& e) {
-    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": (syntax): " + e.msg);
-  }
+  const YamlReader r(path, load_yaml_file(path));
+  if (!r.node().IsMap()) r.fail("(file)", "expected a mapping with `default` and `metrics`");
+  r.only_keys({"default", "metrics"});
   ToleranceTable table;
-  if (!root.IsMap()) throw Error(path + ":1: (file): expected a mapping with `default` and `metrics`");
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    if (key == "default") {
-      table.default_tolerance = read_tolerance(path, kv.second, "default", table.default_tolerance);
-    } else if (key == "metrics") {
-      if (!kv.second.IsMap())
-        throw Error(path + ":" + std::to_string(kv.second.Mark().line + 1) + ": metrics: expected a mapping");
-      for (const auto& m : kv.second) {
-        const std::string name = m.first.as<std::string>();
-        Tolerance base = table.default_tolerance;
-        base.higher_is_better = higher_is_better_by_default(name);
-        table.rules.emplace_back(name, read_tolerance(path, m.second, "metrics." + name, base));
-      }
-    } else {
-      throw Error(path + ":" + std::to_string(kv.first.Mark().line + 1) + ": " + key + ": unknown field");
+  if (r.has("default"))
+    table.default_tolerance =
+        read_tolerance(YamlReader(path, r.at("default")), "default", table.default_tolerance);
+  if (r.has("metrics")) {
+    const YAML::Node metrics = r.at("metrics");
+    if (!metrics.IsMap())
+      r.fail(metrics, "metrics", "expected a mapping of metric pattern -> {abs, rel, better}");
+    for (const auto& m : metrics) {
+      const std::string name = m.first.Scalar();
+      if (name.empty()) r.fail(m.first, "metrics", "an empty metric pattern");
+      Tolerance base = table.default_tolerance;
+      base.higher_is_better = higher_is_better_by_default(name);
+      table.rules.emplace_back(name,
+                               read_tolerance(YamlReader(path, m.second), "metrics." + name, base));
     }
   }
   return table;
@@ -126,17 +105,51 @@ ToleranceTable load_tolerances(const std::string& path) {
 
 int Comparison::exit_code() const {
   if (!failed_scenarios.empty()) return 2;
-  return regressions.empty() ? 0 : 1;
+  const bool findings = !regressions.empty() || !missing_scenarios.empty() ||
+                        !missing_metrics.empty() ||
+                        (!allow_new && (!new_scenarios.empty() || !new_metrics.empty()));
+  return findings ? 1 : 0;
 }
 
-Comparison compare_results(const nlohmann::json& baseline, const nlohmann::json& current,
-                           const ToleranceTable& tolerances) {
+void check_baseline(const ResultsDocument& baseline, const std::string& policy,
+                    const std::string& suite, const std::string& baseline_name) {
+  const std::string& where = baseline_name;
+  if (baseline.format.empty())
+    throw Error(where +
+                ": format: missing; a baseline is a results.json written by `bevsim regress "
+                "--update-baseline` or `bevsim run` (format \"" +
+                std::string(kResultsFormat) + "\")");
+  if (baseline.policy != policy)
+    throw Error(where + ": policy: the baseline is of policy `" + baseline.policy +
+                "`, this run of `" + policy + "`; compare a policy with its own baseline");
+  if (!suite.empty() && baseline.suite != suite)
+    throw Error(where + ": suite: the baseline is of suite `" + baseline.suite +
+                "`, this run of `" + suite + "`");
+  if (baseline.scenarios.empty())
+    throw Error(where +
+                ": scenarios: the baseline has none, so it cannot gate anything; write one with "
+                "--update-baseline");
+  for (std::size_t i = 0; i < baseline.scenarios.size(); ++i) {
+    const ScenarioResult& s = baseline.scenarios[i];
+    if (s.status != "ok")
+      throw Error(where + ": scenarios[" + std::to_string(i) + "] (" + scenario_key(s) +
+                  "): status: the baseline holds a failed scenario; re-make the baseline");
+  }
+}
+
+Comparison compare_results(const nlohmann::json& baseline_json, const nlohmann::json& current_json,
+                           const ToleranceTable& tolerances, const CompareOptions& options) {
+  const ResultsDocument baseline = results_from_json(baseline_json, options.baseline_name);
+  const ResultsDocument current = results_from_json(current_json, "results");
+  check_baseline(baseline, current.policy, current.suite, options.baseline_name);
   Comparison c;
-  const auto base = by_scenario(baseline, "baseline");
-  const auto now = by_scenario(current, "results");
+  c.allow_new = options.allow_new;
+  const auto base = by_key(baseline);
+  const auto now = by_key(current);
+  std::set<std::size_t> rules_used;
   for (const auto& [key, s] : now) {
-    if (s.value("status", "ok") != "ok") {
-      c.failed_scenarios.push_back(key + ": " + s.value("error", ""));
+    if (s->status != "ok") {
+      c.failed_scenarios.push_back(key + ": " + s->error);
       continue;
     }
     const auto it = base.find(key);
@@ -144,15 +157,20 @@ Comparison compare_results(const nlohmann::json& baseline, const nlohmann::json&
       c.new_scenarios.push_back(key);
       continue;
     }
-    const nlohmann::json& bm = it->second.value("metrics", nlohmann::json::object());
-    const nlohmann::json& cm = s.value("metrics", nlohmann::json::object());
-    for (const auto& [metric, bv] : bm.items()) {
-      if (!bv.is_number()) continue;
-      if (!cm.contains(metric) || !cm[metric].is_number()) {
+    const std::map<std::string, double>& bm = it->second->metrics;
+    const std::map<std::string, double>& cm = s->metrics;
+    for (const auto& [metric, b] : bm) {
+      const auto found = cm.find(metric);
+      if (found == cm.end()) {
         c.missing_metrics.push_back(key + ": " + metric);
         continue;
       }
-      const double b = bv.get<double>(), v = cm[metric].get<double>();
+      const double v = found->second;
+      for (std::size_t i = 0; i < tolerances.rules.size(); ++i)
+        if (wildcard_match(tolerances.rules[i].first, metric)) {
+          rules_used.insert(i);
+          break;
+        }
       const Tolerance t = tolerances.for_metric(metric);
       const double allowed = std::max(t.abs, t.rel * std::abs(b));
       const double worse_by = t.higher_is_better ? b - v : v - b;
@@ -162,9 +180,13 @@ Comparison compare_results(const nlohmann::json& baseline, const nlohmann::json&
         c.improvements.push_back({key, metric, b, v});
       }
     }
+    for (const auto& [metric, v] : cm)
+      if (!bm.count(metric)) c.new_metrics.push_back(key + ": " + metric);
   }
   for (const auto& [key, s] : base)
     if (!now.count(key)) c.missing_scenarios.push_back(key);
+  for (std::size_t i = 0; i < tolerances.rules.size(); ++i)
+    if (!rules_used.count(i)) c.unused_rules.push_back(tolerances.rules[i].first);
   return c;
 }
 
@@ -183,70 +205,101 @@ std::string format_comparison(const Comparison& c) {
   };
   table("REGRESSIONS", c.regressions);
   table("improvements", c.improvements);
-  auto list = [&](const char* title, const std::vector<std::string>& items) {
+  auto list = [&](const std::string& title, const std::vector<std::string>& items) {
     if (items.empty()) return;
     out << title << " (" << items.size() << "):\n";
     for (const auto& s : items) out << "  " << s << "\n";
   };
+  const std::string new_note =
+      c.allow_new ? " (allowed by --allow-new)" : " (a finding; --allow-new accepts them)";
   list("FAILED scenarios", c.failed_scenarios);
-  list("new scenarios (not in the baseline)", c.new_scenarios);
-  list("missing scenarios (in the baseline only)", c.missing_scenarios);
-  list("metrics missing from the results", c.missing_metrics);
-  out << "regress: " << c.regressions.size() << " regression(s), " << c.improvements.size() << " improvement(s), "
-      << c.new_scenarios.size() << " new, " << c.missing_scenarios.size() << " missing, "
+  list("MISSING scenarios (in the baseline, not in the run)", c.missing_scenarios);
+  list("MISSING metrics (in the baseline, not in the run's results)", c.missing_metrics);
+  list("new scenarios (not in the baseline, not compared)" + new_note, c.new_scenarios);
+  list("new metrics (not in the baseline, not compared)" + new_note, c.new_metrics);
+  list("note: tolerance rules that matched no metric", c.unused_rules);
+  out << "regress: " << c.regressions.size() << " regression(s), " << c.improvements.size()
+      << " improvement(s), " << c.missing_scenarios.size() << " missing scenario(s), "
+      << c.missing_metrics.size() << " missing metric(s), " << c.new_scenarios.size()
+      << " new scenario(s), " << c.new_metrics.size() << " new metric(s), "
       << c.failed_scenarios.size() << " failed\n";
   return out.str();
 }
 
-
 std::string junit_xml(const nlohmann::json& current, const Comparison& c, const std::string& suite_name) {
-  std::map<std::string, std::vector<const MetricChange*>> regressions;
-  for (const MetricChange& m : c.regressions) regressions[m.scenario].push_back(&m);
-  const auto now = by_scenario(current, "results");
+  const ResultsDocument doc = results_from_json(current, "results");
+  // Every finding of a scenario goes into its testcase's <failure>.
+  std::map<std::string, std::vector<std::string>> findings;
+  for (const MetricChange& m : c.regressions) {
+    std::ostringstream msg;
+    msg << m.metric << ": " << m.baseline << " -> " << m.current;
+    findings[m.scenario].push_back(msg.str());
+  }
+  auto per_scenario = [&](const std::vector<std::string>& items, const std::string& what) {
+    for (const std::string& item : items) {
+      const std::size_t colon = item.find(": ");
+      findings[item.substr(0, colon)].push_back(item.substr(colon + 2) + ": " + what);
+    }
+  };
+  per_scenario(c.missing_metrics, "missing from the results");
+  if (!c.allow_new) per_scenario(c.new_metrics, "not in the baseline");
+  for (const std::string& key : c.missing_scenarios)
+    findings[key].push_back("in the baseline, missing from the run");
+  if (!c.allow_new)
+    for (const std::string& key : c.new_scenarios) findings[key].push_back("not in the baseline");
+  std::map<std::string, const ScenarioResult*> cases_of = by_key(doc);
+  for (const std::string& key : c.missing_scenarios) cases_of.emplace(key, nullptr);
   int failures = 0, errors = 0;
   std::ostringstream cases;
-  for (const auto& [key, s] : now) {
+  for (const auto& [key, s] : cases_of) {
     cases << "    <testcase classname=\"bevsim." << markup_escape(suite_name) << "\" name=\"" << markup_escape(key) << "\">\n";
-    if (s.value("status", "ok") != "ok") {
+    if (s && s->status != "ok") {
       ++errors;
-      cases << "      <error message=\"" << markup_escape(s.value("error", "failed")) << "\"/>\n";
-    } else if (regressions.count(key)) {
+      cases << "      <error message=\"" << markup_escape(s->error.empty() ? "failed" : s->error)
+            << "\"/>\n";
+    } else if (findings.count(key)) {
       ++failures;
-      std::ostringstream msg;
-      for (const MetricChange* m : regressions[key])
-        msg << m->metric << ": " << m->baseline << " -> " << m->current << "; ";
-      cases << "      <failure message=\"" << markup_escape(msg.str()) << "\"/>\n";
+      std::string msg;
+      for (const std::string& f : findings[key]) msg += f + "; ";
+      cases << "      <failure message=\"" << markup_escape(msg) << "\"/>\n";
     }
     cases << "    </testcase>\n";
   }
   std::ostringstream out;
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n  <testsuite name=\"" << markup_escape(suite_name)
-      << "\" tests=\"" << now.size() << "\" failures=\"" << failures << "\" errors=\"" << errors << "\">\n"
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n  <testsuite name=\""
+      << markup_escape(suite_name) << "\" tests=\"" << cases_of.size() << "\" failures=\""
+      << failures << "\" errors=\"" << errors << "\">\n"
       << cases.str() << "  </testsuite>\n</testsuites>\n";
   return out.str();
 }
 
 nlohmann::json merge_results(const std::vector<std::pair<std::string, nlohmann::json>>& documents) {
   if (documents.empty()) throw Error("merge: no results files given");
-  std::map<std::pair<std::string, int>, nlohmann::json> scenarios;
+  std::map<std::pair<std::string, int>, std::pair<ScenarioResult, std::string>> scenarios;
+  const std::string& first = documents.front().first;
   std::string suite, policy;
-  for (const auto& [file, doc] : documents) {
-    by_scenario(doc, file.c_str());  // validates the shape
-    const std::string s = doc.value("suite", ""), p = doc.value("policy", "");
-    if (suite.empty()) suite = s;
-    if (policy.empty()) policy = p;
-    if (s != suite) throw Error(file + ": suite `" + s + "` differs from `" + suite + "` of the other files");
-    if (p != policy) throw Error(file + ": policy `" + p + "` differs from `" + policy + "` of the other files");
-    for (const auto& entry : doc["scenarios"]) {
-      const auto key = std::make_pair(entry["name"].get<std::string>(), entry["seed"].get<int>());
-      if (scenarios.count(key))
-        throw Error(file + ": scenario " + key.first + " seed " + std::to_string(key.second) +
-                    " appears in more than one file");
-      scenarios[key] = entry;
+  for (std::size_t d = 0; d < documents.size(); ++d) {
+    const auto& [file, json] = documents[d];
+    const ResultsDocument doc = results_from_json(json, file);
+    if (d == 0) {
+      suite = doc.suite;
+      policy = doc.policy;
+    }
+    if (doc.suite != suite)
+      throw Error(file + ": suite: `" + doc.suite + "` differs from `" + suite + "` of " + first);
+    if (doc.policy != policy)
+      throw Error(file + ": policy: `" + doc.policy + "` differs from `" + policy + "` of " +
+                  first);
+    for (const ScenarioResult& r : doc.scenarios) {
+      const auto [it, added] =
+          scenarios.emplace(std::make_pair(r.name, r.seed), std::make_pair(r, file));
+      if (!added)
+        throw Error(file + ": scenario " + r.name + " seed " + std::to_string(r.seed) +
+                    " is also in " + it->second.second + "; shards must not overlap");
     }
   }
   std::vector<ScenarioResult> results;
-  for (const auto& [key, entry] : scenarios) results.push_back(scenario_result_from_json(entry));
+  for (const auto& [key, entry] : scenarios) results.push_back(entry.first);
   return results_document(suite, policy, results);
 }
 

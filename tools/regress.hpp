@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/world/results.hpp"
+
 namespace bevsim::tools {
 
 // How far a metric may move before it counts: |current − baseline| > max(abs, rel·|baseline|).
@@ -32,6 +34,20 @@ struct ToleranceTable {
 // Errors name `file:line: field: why`.
 ToleranceTable load_tolerances(const std::string& path);
 
+// The gate's rules (also in README.md and `bevsim regress --help`):
+//   error, exit 2 (the comparison cannot be trusted): the baseline is unreadable, not a results
+//     document, has no `format` or another one, another `policy` or `suite` than the run, no
+//     scenarios, a malformed entry (a metric that is not a number, ...), a failed scenario; or a
+//     scenario of the run failed.
+//   finding, exit 1: a metric worse than its tolerance; a baseline scenario missing from the run;
+//     a baseline metric missing from the run's results; a scenario or metric of the run that the
+//     baseline lacks (new), unless `allow_new`.
+//   exit 0 otherwise (improvements are listed).
+struct CompareOptions {
+  bool allow_new = false;                  // new scenarios and metrics are listed, not findings
+  std::string baseline_name = "baseline";  // how messages name the baseline (its path)
+};
+
 struct MetricChange {
   std::string scenario;  // "<name> seed=<seed>"
   std::string metric;
@@ -42,16 +58,28 @@ struct Comparison {
   std::vector<MetricChange> regressions, improvements;
   std::vector<std::string> new_scenarios, missing_scenarios, failed_scenarios;
   std::vector<std::string> missing_metrics;  // "<scenario>: <metric>" present in the baseline only
-  int exit_code() const;  // 2 failed, 1 regression, 0 otherwise
+  std::vector<std::string> new_metrics;      // "<scenario>: <metric>" present in the run only
+  std::vector<std::string> unused_rules;     // tolerance patterns that matched no compared metric
+  bool allow_new = false;
+  // 2 a scenario failed, 1 a finding (see CompareOptions), 0 otherwise.
+  int exit_code() const;
 };
 
+// Refuses (bevsim::Error naming `options.baseline_name` and the field) a baseline that cannot
+// gate a run of `policy` on `suite`: the error cases above. Called before the suite runs, and
+// again by compare_results.
+void check_baseline(const ResultsDocument& baseline, const std::string& policy,
+                    const std::string& suite, const std::string& baseline_name);
+
+// Compares the run's results with the baseline. Throws bevsim::Error for the error cases.
 Comparison compare_results(const nlohmann::json& baseline, const nlohmann::json& current,
-                           const ToleranceTable& tolerances);
+                           const ToleranceTable& tolerances, const CompareOptions& options = {});
 
 // The printed table of a comparison.
 std::string format_comparison(const Comparison& c);
 
-// JUnit XML: one testcase per scenario and seed; a regression is a <failure>, a failed
+// JUnit XML: one testcase per scenario and seed of the run or the baseline; a finding
+// (regression, missing scenario or metric, new one unless allowed) is a <failure>, a failed
 // scenario an <error>.
 std::string junit_xml(const nlohmann::json& current, const Comparison& c, const std::string& suite_name);
 

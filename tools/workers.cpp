@@ -1,14 +1,17 @@
 #include "tools/workers.hpp"
 
-#include <signal.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <map>
 #include <thread>
 
@@ -17,6 +20,19 @@
 
 namespace bevsim::tools {
 namespace {
+
+constexpr int kStopSignals[3] = {SIGINT, SIGTERM, SIGHUP};
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+int g_stop_depth = 0;
+
+extern "C" void record_stop_signal(int signal) { g_stop_signal = signal; }
+
+// In a fresh worker: the default action for the stop signals (Ctrl-C reaches the whole process
+// group; a worker just dies and its parent cleans up).
+void default_stop_signals() {
+  for (int s : kStopSignals) std::signal(s, SIG_DFL);
+}
 
 ScenarioResult failed_result(const SuiteItem& item, const std::string& why) {
   ScenarioResult r;
@@ -34,12 +50,110 @@ void print_progress(std::size_t done, std::size_t total, const ScenarioResult& r
   std::fflush(stdout);
 }
 
+// An anonymous in-memory file that a worker writes its result into: nothing on disk to leave
+// behind, whatever kills whom.
+int make_result_buffer() {
+  const int fd = ::memfd_create("bevsim-worker-result", MFD_CLOEXEC);
+  if (fd < 0) throw Error(std::string("cannot create a worker's result buffer (memfd_create): ") + std::strerror(errno));
+  return fd;
+}
+
+bool write_all(int fd, const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+std::string read_all(int fd) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw Error(std::string("fstat: ") + std::strerror(errno));
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::pread(fd, text.data() + done, text.size() - done, static_cast<off_t>(done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw Error("short read");
+    done += static_cast<std::size_t>(n);
+  }
+  return text;
+}
+
 struct Running {
   std::size_t index;
+  int result_fd;
   std::chrono::steady_clock::time_point started;
 };
 
+// Kills (SIGKILL) and reaps every running worker, and closes their result buffers.
+void stop_all(std::map<pid_t, Running>& running) {
+  for (const auto& [pid, job] : running) ::kill(pid, SIGKILL);
+  for (const auto& [pid, job] : running) {
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    ::close(job.result_fd);
+  }
+  running.clear();
+}
+
 }  // namespace
+
+StopSignals::StopSignals() {
+  if (g_stop_depth++ == 0) g_stop_signal = 0;
+  struct sigaction sa {};
+  sa.sa_handler = record_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  // SA_RESETHAND: the second signal takes the default action. SA_RESTART: no EINTR in the middle
+  // of SQLite or file I/O.
+  sa.sa_flags = SA_RESETHAND | SA_RESTART;
+  for (int i = 0; i < 3; ++i) ::sigaction(kStopSignals[i], &sa, &old_[i]);
+}
+
+StopSignals::~StopSignals() {
+  for (int i = 0; i < 3; ++i) ::sigaction(kStopSignals[i], &old_[i], nullptr);
+  --g_stop_depth;
+}
+
+int StopSignals::received() { return g_stop_signal; }
+
+void die_of_signal(int signal) {
+  std::fflush(nullptr);
+  std::signal(signal, SIG_DFL);
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, signal);
+  ::sigprocmask(SIG_UNBLOCK, &set, nullptr);
+  ::raise(signal);
+  ::_exit(128 + signal);
+}
+
+bool process_alive(int pid) {
+  if (pid <= 0) return false;
+  return ::kill(pid, 0) == 0 || errno == EPERM;
+}
+
+std::string scratch_tag() {
+  char host[256] = {0};
+  ::gethostname(host, sizeof host - 1);
+  return std::string(host) + "-" + std::to_string(::getpid());
+}
+
+bool stale_scratch(const std::string& tag) {
+  const std::size_t dash = tag.rfind('-');
+  if (dash == std::string::npos || dash + 1 >= tag.size()) return false;
+  const std::string pid_text = tag.substr(dash + 1);
+  if (pid_text.find_first_not_of("0123456789") != std::string::npos || pid_text.size() > 9) return false;
+  char host[256] = {0};
+  ::gethostname(host, sizeof host - 1);
+  if (tag.substr(0, dash) != host) return false;  // another machine's (a shared folder): not ours to judge
+  const int pid = std::atoi(pid_text.c_str());
+  return pid != ::getpid() && !process_alive(pid);
+}
 
 std::vector<ScenarioResult> run_items(const std::vector<SuiteItem>& items, const ItemRunner& runner,
                                       const WorkerOptions& options) {
@@ -52,6 +166,7 @@ std::vector<ScenarioResult> run_items(const std::vector<SuiteItem>& items, const
       } catch (const std::exception& e) {
         results[i] = failed_result(items[i], e.what());
       }
+      if (options.on_result) options.on_result(i, results[i]);
       if (options.progress)
         print_progress(i + 1, items.size(), results[i],
                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -59,83 +174,105 @@ std::vector<ScenarioResult> run_items(const std::vector<SuiteItem>& items, const
     return results;
   }
 
-  char dir_template[] = "/tmp/bevsim-work-XXXXXX";
-  if (!::mkdtemp(dir_template)) throw Error("cannot create a temporary folder for worker results");
-  const std::string work_dir = dir_template;
-  auto result_file = [&](std::size_t i) { return work_dir + "/item-" + std::to_string(i) + ".json"; };
-
+  const StopSignals stop;
+  const pid_t parent = ::getpid();
   std::fflush(stdout);
   std::fflush(stderr);
   std::map<pid_t, Running> running;
   std::size_t next = 0, done = 0;
   const int jobs = std::max(1, options.jobs);
-  while (next < items.size() || !running.empty()) {
-    while (next < items.size() && static_cast<int>(running.size()) < jobs) {
-      const pid_t pid = ::fork();
-      if (pid < 0) throw Error("cannot start a worker process (fork failed)");
-      if (pid == 0) {
-        // The worker: run one item, write its result, and leave without running the parent's
-        // destructors or atexit handlers.
-        int code = 0;
-        try {
-          const ScenarioResult r = runner(items[next]);
-          write_file_atomic(result_file(next), dump_json(to_json(r, /*with_paths=*/true)));
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "bevsim worker: %s\n", e.what());
-          code = 3;
+  auto interrupted = [&](int signal) {
+    const std::size_t stopped = running.size();
+    stop_all(running);
+    std::fprintf(stderr, "bevsim: stopped by %s: killed %zu running worker(s); %zu of %zu item(s) had finished\n",
+                 ::strsignal(signal), stopped, done, items.size());
+    if (options.on_interrupt) options.on_interrupt();
+    die_of_signal(signal);
+  };
+  try {
+    while (next < items.size() || !running.empty()) {
+      if (const int signal = StopSignals::received()) interrupted(signal);
+      while (next < items.size() && static_cast<int>(running.size()) < jobs) {
+        const int result_fd = make_result_buffer();
+        const pid_t pid = ::fork();
+        if (pid < 0) {
+          ::close(result_fd);
+          throw Error("cannot start a worker process (fork failed)");
         }
-        std::fflush(stdout);
-        std::fflush(stderr);
-        ::_exit(code);
-      }
-      running[pid] = {next, std::chrono::steady_clock::now()};
-      ++next;
-    }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
-    if (pid > 0) {
-      const Running job = running.at(pid);
-      running.erase(pid);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - job.started).count();
-      const SuiteItem& item = items[job.index];
-      ScenarioResult& r = results[job.index];
-      if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-        try {
-          r = scenario_result_from_json(nlohmann::json::parse(read_file(result_file(job.index))));
-        } catch (const std::exception& e) {
-          r = failed_result(item, std::string("worker result unreadable: ") + e.what());
+        if (pid == 0) {
+          // The worker: die with the parent, run one item, write its result, and leave without
+          // running the parent's destructors or atexit handlers.
+          ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+          if (::getppid() != parent) ::_exit(4);  // the parent died before prctl took effect
+          default_stop_signals();
+          int code = 0;
+          try {
+            const ScenarioResult r = runner(items[next]);
+            if (!write_all(result_fd, dump_json(to_json(r, /*with_paths=*/true))))
+              throw Error(std::string("cannot hand the result back: ") + std::strerror(errno));
+          } catch (const std::exception& e) {
+            std::fprintf(stderr, "bevsim worker: %s\n", e.what());
+            code = 3;
+          }
+          std::fflush(stdout);
+          std::fflush(stderr);
+          ::_exit(code);
         }
-      } else if (WIFSIGNALED(status)) {
-        r = failed_result(item, std::string("worker crashed: ") + ::strsignal(WTERMSIG(status)));
-      } else {
-        r = failed_result(item, "worker failed with exit code " + std::to_string(WEXITSTATUS(status)));
+        running[pid] = {next, result_fd, std::chrono::steady_clock::now()};
+        ++next;
       }
-      ++done;
-      if (options.progress) print_progress(done, items.size(), r, wall);
-      continue;
-    }
-    // Time out workers that hang.
-    const auto now = std::chrono::steady_clock::now();
-    for (auto it = running.begin(); it != running.end();) {
-      const double age = std::chrono::duration<double>(now - it->second.started).count();
-      if (options.timeout_s > 0.0 && age > options.timeout_s) {
-        ::kill(it->first, SIGKILL);
-        ::waitpid(it->first, &status, 0);
-        const std::size_t index = it->second.index;
-        char why[96];
-        std::snprintf(why, sizeof why, "timeout: no result after %.0f s; the worker was killed", options.timeout_s);
-        results[index] = failed_result(items[index], why);
+      int status = 0;
+      const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+      if (pid > 0 && running.count(pid)) {
+        if (const int signal = StopSignals::received()) interrupted(signal);  // its death may be the signal's
+        const Running job = running.at(pid);
+        running.erase(pid);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - job.started).count();
+        const SuiteItem& item = items[job.index];
+        ScenarioResult& r = results[job.index];
+        if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+          try {
+            r = scenario_result_from_json(nlohmann::json::parse(read_all(job.result_fd)));
+          } catch (const std::exception& e) {
+            r = failed_result(item, std::string("worker result unreadable: ") + e.what());
+          }
+        } else if (WIFSIGNALED(status)) {
+          r = failed_result(item, std::string("worker crashed: ") + ::strsignal(WTERMSIG(status)));
+        } else {
+          r = failed_result(item, "worker failed with exit code " + std::to_string(WEXITSTATUS(status)));
+        }
+        ::close(job.result_fd);
         ++done;
-        if (options.progress) print_progress(done, items.size(), results[index], age);
-        it = running.erase(it);
-      } else {
-        ++it;
+        if (options.on_result) options.on_result(job.index, r);
+        if (options.progress) print_progress(done, items.size(), r, wall);
+        continue;
       }
+      // Time out workers that hang.
+      const auto now = std::chrono::steady_clock::now();
+      for (auto it = running.begin(); it != running.end();) {
+        const double age = std::chrono::duration<double>(now - it->second.started).count();
+        if (options.timeout_s > 0.0 && age > options.timeout_s) {
+          ::kill(it->first, SIGKILL);
+          ::waitpid(it->first, &status, 0);
+          ::close(it->second.result_fd);
+          const std::size_t index = it->second.index;
+          char why[96];
+          std::snprintf(why, sizeof why, "timeout: no result after %.0f s; the worker was killed", options.timeout_s);
+          results[index] = failed_result(items[index], why);
+          ++done;
+          it = running.erase(it);
+          if (options.on_result) options.on_result(index, results[index]);
+          if (options.progress) print_progress(done, items.size(), results[index], age);
+        } else {
+          ++it;
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  } catch (...) {
+    stop_all(running);  // no worker outlives a failed run_items
+    throw;
   }
-  std::error_code ec;
-  std::filesystem::remove_all(work_dir, ec);
   return results;
 }
 

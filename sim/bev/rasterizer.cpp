@@ -1,6 +1,9 @@
 #include "sim/bev/rasterizer.hpp"
 
+#include <cassert>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -10,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sim/bev/kernels.hpp"
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
 
@@ -33,6 +37,15 @@ constexpr double kCellSizeM = 32.0;
 constexpr std::size_t kMaxCells = 1u << 20;
 // Culling margin in pixels: the anti-aliased fringe of an element reaches about 1 px past it.
 constexpr double kCullMarginPx = 2.0;
+// Tiles are drawn on a canvas this much larger on every side, so that OpenCV never clips an
+// element near a tile's edge (its anti-aliased fringe reaches about 1 px past the element).
+constexpr int kTileMarginPx = 8;
+// Tiles kept by one map's cache (16 KB each): 16 MB, a strip about 2 km long and 250 m wide at
+// 0.5 m/px; a view needs at most 16.
+constexpr std::size_t kTileCacheCapacity = 1024;
+// Views larger than this many mosaic pixels a side draw the static layer from polygons: the
+// mosaic would not stay in cache (2048^2 levels = 4 MB).
+constexpr int kMaxMosaicSide = 2048;
 
 // An 8-bit level of an intensity in (0, 1].
 std::uint8_t level_of(float intensity) {
@@ -40,6 +53,12 @@ std::uint8_t level_of(float intensity) {
 }
 
 enum class Layer : std::uint8_t { drivable = 0, boundary = 1, crosswalk = 2 };
+
+}  // namespace
+
+// Box, View and RasterFromWorld are named by BevRasterizer's private members, so they live in
+// bev_detail (forward-declared in the header) rather than in an anonymous namespace.
+namespace bev_detail {
 
 // Axis-aligned box in world coordinates.
 struct Box {
@@ -103,10 +122,13 @@ struct View {
 struct RasterFromWorld {
   double a00, a01, a02, a10, a11, a12;
 
-  RasterFromWorld(const Pose& ego, const BevConfig& cfg) {
+  RasterFromWorld(const Pose& ego, const BevConfig& cfg)
+      : RasterFromWorld(ego, cfg.ego_u_frac * cfg.width_px, cfg.ego_v_frac * cfg.height_px,
+                        cfg.pixel_size_m) {}
+  // The ego centre at pixel (u0, v0), ps metres per pixel.
+  RasterFromWorld(const Pose& ego, double u0, double v0, double ps) {
     const double c = std::cos(ego.yaw), s = std::sin(ego.yaw);
-    const double k = kFixedOne / cfg.pixel_size_m;
-    const double u0 = cfg.ego_u_frac * cfg.width_px, v0 = cfg.ego_v_frac * cfg.height_px;
+    const double k = kFixedOne / ps;
     // u = u0 + ( c dx + s dy) / ps      (ego x forward -> +u)
     // v = v0 + ( s dx - c dy) / ps      (ego y left    -> -v)
     a00 = c * k;
@@ -117,6 +139,15 @@ struct RasterFromWorld {
     a12 = v0 * kFixedOne - (s * ego.x - c * ego.y) * k;
   }
 };
+
+}  // namespace bev_detail
+
+namespace {
+
+using bev_detail::Box;
+using bev_detail::Element;
+using bev_detail::RasterFromWorld;
+using bev_detail::View;
 
 // Rounds a fixed-point coordinate to int, clamped so that the int never overflows. The bias
 // makes the truncating cast a floor for every clamped value, which is faster than lround.
@@ -137,31 +168,6 @@ void check_intensity(const char* name, float value) {
   if (!(std::isfinite(value) && value > 0.0f && value <= 1.0f))
     throw Error(std::string("BevConfig.") + name + ": must be in (0, 1], got " +
                 std::to_string(value));
-}
-
-// Converts one 8-bit plane to floats. Division, not multiplication by 1/250, so that every
-// level maps to the correctly rounded q / 250 (175 * (1/250.f) is one ulp off 0.7f); division
-// is exact in every instruction set, so the AVX2 clone gives the same bits as the default one
-// and halves the time. Most blocks of 32 pixels hold a single level (empty space, lane
-// interiors), and those are filled with that level's value instead of divided.
-#if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void levels_to_float(const std::uint8_t* src, float* dst, std::size_t n) {
-  constexpr float kLevels = static_cast<float>(kBevLevels);
-  std::size_t i = 0;
-  for (; i + 32 <= n; i += 32) {
-    std::uint64_t w[4];
-    std::memcpy(w, src + i, sizeof w);
-    const std::uint64_t splat = src[i] * 0x0101010101010101ull;
-    if (w[0] == splat && w[1] == splat && w[2] == splat && w[3] == splat) {
-      const float value = static_cast<float>(src[i]) / kLevels;
-      for (int k = 0; k < 32; ++k) dst[i + k] = value;
-    } else {
-      for (int k = 0; k < 32; ++k) dst[i + k] = static_cast<float>(src[i + k]) / kLevels;
-    }
-  }
-  for (; i < n; ++i) dst[i] = static_cast<float>(src[i]) / kLevels;
 }
 
 }  // namespace
@@ -507,53 +513,82 @@ BevRasterizer::BevRasterizer(const RoadMap& map, const BevConfig& config) : conf
   built->build(map, config_);
   map_ = std::move(built);
   const std::size_t plane = static_cast<std::size_t>(config_.width_px) * config_.height_px;
-  for (auto& p : planes_) p.assign(plane, 0);
+  planes_[Bev::kRoad].assign(plane, 0);
+  for (int c : {Bev::kActors, Bev::kSignals}) planes_[c].assign(plane + bev_detail::kPlanePad, 0);
   visit_stamp_.assign(map_->elements.size(), 0);
+  if (config_.env_source == BevEnvSource::tiles) {
+    // The mosaic needs as many tiles a side as the view's rotated footprint can touch: its
+    // diagonal, the sampler's margin and one tile for the misalignment (a power of two).
+    const double diag = std::hypot(config_.width_px - 1.0, config_.height_px - 1.0);
+    const int needed = static_cast<int>(std::floor((diag + 3.0) / bev_detail::kTilePx)) + 2;
+    int n = 1, log2 = 0;
+    while (n < needed) {
+      n *= 2;
+      ++log2;
+    }
+    if (n * bev_detail::kTilePx <= kMaxMosaicSide) {
+      mosaic_tiles_ = n;
+      mosaic_log2_ = log2 + 7;  // kTilePx = 2^7
+      static_assert(bev_detail::kTilePx == 128, "mosaic_log2_ assumes 128 px tiles");
+      const std::size_t side = static_cast<std::size_t>(n) * bev_detail::kTilePx;
+      mosaic_.assign(side * side + bev_detail::kMosaicPad, 0);
+      const std::size_t squares = side / bev_detail::kUniformPx;
+      mosaic_uniform_.assign(squares * squares, 0);
+      mosaic_uniform_quad_.assign(squares * squares, 0.0f);
+      slot_tags_.assign(static_cast<std::size_t>(n) * n, SlotTag{});
+      tiles_ = std::make_shared<bev_detail::TileCache>(kTileCacheCapacity);
+    }
+  }
 }
 
-void BevRasterizer::draw_env(const Pose& ego_pose) {
-  const int w = config_.width_px, h = config_.height_px;
-  std::vector<std::uint8_t>& plane = planes_[Bev::kRoad];
-  std::fill(plane.begin(), plane.end(), 0);
-  cv::Mat road(h, w, CV_8UC1, plane.data());
+bool BevRasterizer::uses_tiles() const { return tiles_ != nullptr; }
 
-  // 1. Cull: grid cells under the view's world box, then an exact box-versus-view test. A stamp
-  // per element drops the duplicates of elements that span several cells.
-  const View view(ego_pose, config_);
+bev_detail::MosaicView BevRasterizer::mosaic_view() const {
+  return {mosaic_.data(), mosaic_uniform_.data(), mosaic_uniform_quad_.data(), mosaic_log2_};
+}
+
+void BevRasterizer::cull(const Box& world_box, const View* view) {
+  // Grid cells under the box, then an exact test: the view's rotated rectangle when given, else
+  // the box itself. A stamp per element drops the duplicates of elements that span several
+  // cells.
   const StaticMap& m = *map_;
   visible_.clear();
   if (++query_ == 0) {  // the stamp wrapped: forget every old visit
     std::fill(visit_stamp_.begin(), visit_stamp_.end(), 0);
     query_ = 1;
   }
-  if (m.nx > 0) {
-    const int i0 =
-        std::max(0, static_cast<int>(std::floor((view.world.min_x - m.grid_x0) / m.cell_m)));
-    const int i1 =
-        std::min(m.nx - 1, static_cast<int>(std::floor((view.world.max_x - m.grid_x0) / m.cell_m)));
-    const int j0 =
-        std::max(0, static_cast<int>(std::floor((view.world.min_y - m.grid_y0) / m.cell_m)));
-    const int j1 =
-        std::min(m.ny - 1, static_cast<int>(std::floor((view.world.max_y - m.grid_y0) / m.cell_m)));
-    for (int j = j0; j <= j1; ++j) {
-      for (int i = i0; i <= i1; ++i) {
-        const std::size_t cell = static_cast<std::size_t>(j) * m.nx + i;
-        for (std::uint32_t k = m.cell_start[cell]; k < m.cell_start[cell + 1]; ++k) {
-          const std::uint32_t id = m.cell_items[k];
-          if (visit_stamp_[id] == query_) continue;
-          visit_stamp_[id] = query_;
-          if (view.overlaps(m.elements[id].box)) visible_.push_back(id);
-        }
+  if (m.nx == 0) return;
+  const int i0 =
+      std::max(0, static_cast<int>(std::floor((world_box.min_x - m.grid_x0) / m.cell_m)));
+  const int i1 =
+      std::min(m.nx - 1, static_cast<int>(std::floor((world_box.max_x - m.grid_x0) / m.cell_m)));
+  const int j0 =
+      std::max(0, static_cast<int>(std::floor((world_box.min_y - m.grid_y0) / m.cell_m)));
+  const int j1 =
+      std::min(m.ny - 1, static_cast<int>(std::floor((world_box.max_y - m.grid_y0) / m.cell_m)));
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = i0; i <= i1; ++i) {
+      const std::size_t cell = static_cast<std::size_t>(j) * m.nx + i;
+      for (std::uint32_t k = m.cell_start[cell]; k < m.cell_start[cell + 1]; ++k) {
+        const std::uint32_t id = m.cell_items[k];
+        if (visit_stamp_[id] == query_) continue;
+        visit_stamp_[id] = query_;
+        const Box& b = m.elements[id].box;
+        const bool hit = view ? view->overlaps(b)
+                              : !(b.max_x < world_box.min_x || b.min_x > world_box.max_x ||
+                                  b.max_y < world_box.min_y || b.min_y > world_box.max_y);
+        if (hit) visible_.push_back(id);
       }
     }
   }
-  // Element ids are in painting order (drivable, boundaries, crosswalks), so sorting restores
-  // the priority and makes the result independent of the grid's visiting order.
-  std::sort(visible_.begin(), visible_.end());
-  stats_.map_elements_drawn = static_cast<int>(visible_.size());
+}
 
-  // 2. Transform and draw, each layer with its own level; a later layer overwrites.
-  const RasterFromWorld t(ego_pose, config_);
+void BevRasterizer::draw_elements(const RasterFromWorld& t, cv::Mat& target) {
+  // Element ids are in painting order (drivable, boundaries, crosswalks), so sorting restores
+  // the priority and makes the result independent of the grid's visiting order. Each layer has
+  // its own level; a later layer overwrites.
+  std::sort(visible_.begin(), visible_.end());
+  const StaticMap& m = *map_;
   const std::uint8_t levels[3] = {level_of(config_.drivable), level_of(config_.lane_boundary),
                                   level_of(config_.crosswalk)};
   for (const std::uint32_t id : visible_) {
@@ -569,29 +604,255 @@ void BevRasterizer::draw_env(const Pose& ego_pose) {
     const int n = static_cast<int>(e.count);
     const cv::Scalar color(levels[static_cast<int>(e.layer)]);
     if (e.layer == Layer::boundary) {
-      cv::polylines(road, &pts, &n, 1, /*isClosed=*/false, color, 1, cv::LINE_AA, kShift);
+      cv::polylines(target, &pts, &n, 1, /*isClosed=*/false, color, 1, cv::LINE_AA, kShift);
     } else if (e.convex) {
-      cv::fillConvexPoly(road, pts, n, color, cv::LINE_AA, kShift);
+      cv::fillConvexPoly(target, pts, n, color, cv::LINE_AA, kShift);
     } else {
-      cv::fillPoly(road, &pts, &n, 1, color, cv::LINE_AA, kShift);
+      cv::fillPoly(target, &pts, &n, 1, color, cv::LINE_AA, kShift);
     }
   }
 }
 
+void BevRasterizer::draw_env(const Pose& ego_pose) {
+  const int w = config_.width_px, h = config_.height_px;
+  std::vector<std::uint8_t>& plane = planes_[Bev::kRoad];
+  std::fill(plane.begin(), plane.end(), 0);
+  cv::Mat road(h, w, CV_8UC1, plane.data());
+  const View view(ego_pose, config_);
+  cull(view.world, &view);
+  stats_.map_elements_drawn = static_cast<int>(visible_.size());
+  stats_.tiles_rendered = 0;
+  draw_elements(RasterFromWorld(ego_pose, config_), road);
+}
+
+std::shared_ptr<const bev_detail::Tile> BevRasterizer::render_tile(int tx, int ty) {
+  // The tile is drawn on a canvas kTileMarginPx larger on every side and cut out of it, so that
+  // no element is clipped near the tile's edge and neighbouring tiles join without a seam.
+  constexpr int T = bev_detail::kTilePx, margin = kTileMarginPx, side = T + 2 * margin;
+  const double ps = config_.pixel_size_m;
+  const double gx0 = static_cast<double>(tx) * T - margin;  // global pixel of canvas column 0
+  const double gy0 = static_cast<double>(ty) * T - margin;
+  Box box;  // the canvas in world metres, plus the culling margin
+  box.grow({(gx0 - kCullMarginPx) * ps, -(gy0 + side + kCullMarginPx) * ps});
+  box.grow({(gx0 + side + kCullMarginPx) * ps, -(gy0 - kCullMarginPx) * ps});
+  cull(box, nullptr);
+  auto tile = std::make_shared<bev_detail::Tile>();
+  if (visible_.empty()) return tile;
+  canvas_.assign(static_cast<std::size_t>(side) * side, 0);
+  cv::Mat canvas(side, side, CV_8UC1, canvas_.data());
+  // Global pixel (gx, gy) has its centre at world ((gx + 0.5) ps, -(gy + 0.5) ps), so the world
+  // origin sits at canvas pixel (-0.5 - gx0, -0.5 - gy0), the canvas facing east (+u) like an
+  // ego at yaw 0.
+  draw_elements(RasterFromWorld(Pose{0.0, 0.0, 0.0}, -0.5 - gx0, -0.5 - gy0, ps), canvas);
+  tile->empty = false;
+  tile->levels.resize(static_cast<std::size_t>(T) * T);
+  for (int r = 0; r < T; ++r)
+    std::memcpy(tile->levels.data() + static_cast<std::size_t>(r) * T,
+                canvas_.data() + static_cast<std::size_t>(r + margin) * side + margin, T);
+  constexpr int U = bev_detail::kUniformPx, squares = T / U;
+  tile->uniform.assign(static_cast<std::size_t>(squares) * squares, -1);
+  for (int sr = 0; sr < squares; ++sr)
+    for (int sc = 0; sc < squares; ++sc) {
+      const std::uint8_t* first =
+          tile->levels.data() + static_cast<std::size_t>(sr * U) * T + sc * U;
+      bool same = true;
+      for (int r = 0; r < U && same; ++r)
+        for (int c = 0; c < U && same; ++c) same = first[r * T + c] == first[0];
+      if (same) tile->uniform[static_cast<std::size_t>(sr) * squares + sc] = first[0];
+    }
+  ++stats_.tiles_rendered;
+  return tile;
+}
+
+bev_detail::NearestMap BevRasterizer::fill_mosaic(const Pose& ego_pose) {
+  constexpr int T = bev_detail::kTilePx;
+  const int w = config_.width_px, h = config_.height_px, n = mosaic_tiles_;
+  const std::int64_t side = static_cast<std::int64_t>(n) * T;
+  const double ps = config_.pixel_size_m;
+  const double c = std::cos(ego_pose.yaw), s = std::sin(ego_pose.yaw);
+  const double u0 = config_.ego_u_frac * w, v0 = config_.ego_v_frac * h;
+  // View pixel (u, v) is the world point ego + R(yaw) ((u - u0) ps, (v0 - v) ps), which lies in
+  // global pixel (floor(lx), floor(ly)) with
+  //   lx = ex + c (u - u0) - s (v0 - v),  ly = ey - s (u - u0) - c (v0 - v),
+  // ex = x / ps and ey = -y / ps the ego's position in global pixels: the nearest tile pixel.
+  const double ex = ego_pose.x / ps, ey = -ego_pose.y / ps;
+  const double lx00 = ex - c * u0 - s * v0, ly00 = ey + s * u0 - c * v0;  // at (u, v) = (0, 0)
+  // 1. The tiles under the view: its corners, one pixel of margin for the fixed-point rounding.
+  double lx_lo = lx00, lx_hi = lx00, ly_lo = ly00, ly_hi = ly00;
+  for (const double u : {0.0, w - 1.0})
+    for (const double v : {0.0, h - 1.0}) {
+      const double lx = lx00 + c * u + s * v, ly = ly00 - s * u + c * v;
+      lx_lo = std::min(lx_lo, lx);
+      lx_hi = std::max(lx_hi, lx);
+      ly_lo = std::min(ly_lo, ly);
+      ly_hi = std::max(ly_hi, ly);
+    }
+  auto tile_of = [](double px) {
+    return static_cast<int>(std::floor(px / static_cast<double>(bev_detail::kTilePx)));
+  };
+  const int tx0 = tile_of(std::floor(lx_lo) - 1), tx1 = tile_of(std::floor(lx_hi) + 1);
+  const int ty0 = tile_of(std::floor(ly_lo) - 1), ty1 = tile_of(std::floor(ly_hi) + 1);
+  assert(tx1 - tx0 < n && ty1 - ty0 < n);  // the constructor sized the mosaic for this
+  // 2. Every tile in its slot: only the tiles the view newly reaches are fetched (and rendered
+  // the first time any copy of this rasterizer needs them).
+  stats_.tiles_rendered = 0;
+  bool slots_changed = false;
+  for (int ty = ty0; ty <= ty1; ++ty)
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      const int sx = tx & (n - 1), sy = ty & (n - 1);
+      SlotTag& tag = slot_tags_[static_cast<std::size_t>(sy) * n + sx];
+      if (tag.filled && tag.tx == tx && tag.ty == ty) continue;
+      std::shared_ptr<const bev_detail::Tile> tile = tiles_->find(tx, ty);
+      if (!tile) tile = tiles_->insert(tx, ty, render_tile(tx, ty));
+      // The slot's 16 x 16 blocks of 8 x 8 pixels, one 8-byte row at a time.
+      constexpr int B = bev_detail::kBlockPx;
+      for (int br = 0; br < T / B; ++br)
+        for (int bc = 0; bc < T / B; ++bc) {
+          std::uint8_t* dst = mosaic_.data() + bev_detail::mosaic_offset(
+                                                   mosaic_log2_, sx * T + bc * B, sy * T + br * B);
+          if (tile->empty) {
+            std::memset(dst, 0, B * B);
+            continue;
+          }
+          for (int r = 0; r < B; ++r)
+            std::memcpy(dst + r * B,
+                        tile->levels.data() + static_cast<std::size_t>(br * B + r) * T + bc * B, B);
+        }
+      constexpr int U = bev_detail::kUniformPx, squares = T / U;
+      const int row_squares = n * squares;
+      for (int sr = 0; sr < squares; ++sr)
+        for (int sc = 0; sc < squares; ++sc)
+          mosaic_uniform_[static_cast<std::size_t>(sy * squares + sr) * row_squares + sx * squares +
+                          sc] =
+              tile->empty ? 0 : tile->uniform[static_cast<std::size_t>(sr) * squares + sc];
+      tag = {tx, ty, true};
+      slots_changed = true;
+    }
+  if (slots_changed)
+    bev_detail::uniform_quads(mosaic_uniform_.data(), mosaic_log2_, mosaic_uniform_quad_.data());
+  // 3. Sample. Fixed point relative to a multiple of the mosaic side, so that the numbers stay
+  // small anywhere in a large network and "mod side" is a mask.
+  const double base_x = std::floor(tx0 / static_cast<double>(n)) * static_cast<double>(side);
+  const double base_y = std::floor(ty0 / static_cast<double>(n)) * static_cast<double>(side);
+  constexpr double kOne = 65536.0;
+  bev_detail::NearestMap map;
+  map.fx0 = static_cast<std::int32_t>(std::llround((lx00 - base_x) * kOne));
+  map.fy0 = static_cast<std::int32_t>(std::llround((ly00 - base_y) * kOne));
+  map.dxu = static_cast<std::int32_t>(std::llround(c * kOne));
+  map.dxv = static_cast<std::int32_t>(std::llround(s * kOne));
+  map.dyu = static_cast<std::int32_t>(std::llround(-s * kOne));
+  map.dyv = static_cast<std::int32_t>(std::llround(c * kOne));
+  // 4. The stats still count the map elements in view, as drawing would.
+  const View view(ego_pose, config_);
+  cull(view.world, &view);
+  stats_.map_elements_drawn = static_cast<int>(visible_.size());
+  return map;
+}
+
+namespace {
+
+constexpr double kFringeReachPx = 1.15;
+
+// Prepares the polygon (u[i], v[i]), i < n (n = 3 or 4, either winding) for fill_quad on an
+// h-row raster, with the anti-aliasing of the dynamic layer: alpha = clamp(kFringeReachPx + d,
+// 0, 1), d the signed distance in pixels from the pixel centre to the polygon (its smallest edge
+// distance, > 0 inside). Every pixel centre inside the polygon or within 0.15 px of it gets the
+// level exactly, and the fringe fades out linearly to 1.15 px outside. That is the edge profile
+// of OpenCV's LINE_AA fill, which the rasterizer used before (measured on rotated boxes: 0.5 at
+// 0.65 px outside, 0.1 to 0.15 at 1.1 px, nothing past 1.5 px). The blend is OpenCV's too.
+// False when the polygon is degenerate (no area) or, for n = 4, not convex.
+bool prepare_quad(const double* u, const double* v, int n, int h, bev_detail::QuadCoverage& q) {
+  double area2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    area2 += u[i] * v[j] - u[j] * v[i];
+  }
+  if (!(std::abs(area2) > 1e-9)) return false;
+  const double side = area2 > 0.0 ? 1.0 : -1.0;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n, k = (i + 2) % n;
+    const double ex = u[j] - u[i], ey = v[j] - v[i];
+    // Convex: every turn goes the way of the winding.
+    if (side * (ex * (v[k] - v[j]) - ey * (u[k] - u[j])) < 0.0) return false;
+    const double len = std::hypot(ex, ey);
+    if (!(len > 0.0)) return false;
+    q.nx[i] = -side * ey / len;
+    q.ny[i] = side * ex / len;
+    q.c[i] = kFringeReachPx - (q.nx[i] * u[i] + q.ny[i] * v[i]);
+  }
+  for (int i = n; i < 4; ++i) {
+    q.nx[i] = q.nx[0];
+    q.ny[i] = q.ny[0];
+    q.c[i] = q.c[0];
+  }
+  for (int i = 0; i < 4; ++i) q.inv_nx[i] = std::abs(q.nx[i]) > 1e-9 ? 1.0 / q.nx[i] : 0.0;
+  q.u_lo = *std::min_element(u, u + n) - kFringeReachPx;
+  q.u_hi = *std::max_element(u, u + n) + kFringeReachPx;
+  q.narrow = std::floor(q.u_hi) - std::ceil(q.u_lo) < 16.0;
+  q.v0 = std::max(0, static_cast<int>(std::ceil(*std::min_element(v, v + n) - kFringeReachPx)));
+  q.v1 =
+      std::min(h - 1, static_cast<int>(std::floor(*std::max_element(v, v + n) + kFringeReachPx)));
+  return true;
+}
+
+// The same for a box: centre (cu, cv), half length hl along the unit forward axis (fu, fv) and
+// half width hw along the unit left axis (lu, lv), all in pixels. The edge normals are the axes,
+// so this needs no square roots.
+void prepare_box(double cu, double cv, double hl, double hw, double fu, double fv, double lu,
+                 double lv, int h, bev_detail::QuadCoverage& q) {
+  const double fc = fu * cu + fv * cv, lc = lu * cu + lv * cv;
+  const double nx[4] = {-fu, fu, -lu, lu}, ny[4] = {-fv, fv, -lv, lv};
+  const double c[4] = {hl + fc, hl - fc, hw + lc, hw - lc};
+  for (int k = 0; k < 4; ++k) {
+    q.nx[k] = nx[k];
+    q.ny[k] = ny[k];
+    q.c[k] = c[k] + kFringeReachPx;
+    q.inv_nx[k] = std::abs(nx[k]) > 1e-9 ? 1.0 / nx[k] : 0.0;
+  }
+  const double eu = std::abs(fu) * hl + std::abs(lu) * hw + kFringeReachPx;
+  const double ev = std::abs(fv) * hl + std::abs(lv) * hw + kFringeReachPx;
+  q.u_lo = cu - eu;
+  q.u_hi = cu + eu;
+  q.narrow = std::floor(q.u_hi) - std::ceil(q.u_lo) < 16.0;
+  q.v0 = std::max(0, static_cast<int>(std::ceil(cv - ev)));
+  q.v1 = std::min(h - 1, static_cast<int>(std::floor(cv + ev)));
+}
+
+}  // namespace
+
 void BevRasterizer::draw_dyn(const Frame& frame, const Pose& ego_pose) {
   const int w = config_.width_px, h = config_.height_px;
-  for (int c : {Bev::kActors, Bev::kSignals}) std::fill(planes_[c].begin(), planes_[c].end(), 0);
-  cv::Mat actors(h, w, CV_8UC1, planes_[Bev::kActors].data());
-  cv::Mat signals(h, w, CV_8UC1, planes_[Bev::kSignals].data());
+  // Clear only what the last frame painted.
+  for (int c : {Bev::kActors, Bev::kSignals}) {
+    std::vector<std::uint8_t>& plane = planes_[c];
+    DynSpans& spans = spans_[c - 1];
+    if (spans.lo.size() != static_cast<std::size_t>(h)) {
+      std::fill(plane.begin(), plane.end(), 0);
+    } else {
+      for (int v = 0; v < h; ++v)
+        if (spans.lo[v] <= spans.hi[v])
+          std::memset(plane.data() + static_cast<std::size_t>(v) * w + spans.lo[v], 0,
+                      static_cast<std::size_t>(spans.hi[v] - spans.lo[v] + 1));
+    }
+    spans.lo.assign(h, w);
+    spans.hi.assign(h, -1);
+  }
   const RasterFromWorld t(ego_pose, config_);
   const double ps = config_.pixel_size_m;
-  stats_.actors_drawn = stats_.signals_drawn = stats_.signals_skipped = 0;
+  stats_.actors_drawn = stats_.signals_drawn = stats_.signals_skipped = stats_.dyn_pixels = 0;
+  std::uint8_t* const actors = planes_[Bev::kActors].data();
+  std::uint8_t* const signals = planes_[Bev::kSignals].data();
+  DynSpans& actor_spans = spans_[Bev::kActors - 1];
+  DynSpans& signal_spans = spans_[Bev::kSignals - 1];
 
-  // 1. ch2: the stretch of each controlled lane, coloured by its signal.
+  // 1. ch2: the stretch of each controlled lane, coloured by its signal. A stretch is a strip
+  // (its left side, then its right side reversed) filled as one quad per segment; a quad that
+  // a sharp bend makes non-convex is filled as two triangles.
   const StaticMap& m = *map_;
   const View view(ego_pose, config_);
   const std::uint8_t red = level_of(config_.red), yellow = level_of(config_.yellow),
                      green = level_of(config_.green);
+  constexpr double kInvFixed = 1.0 / kFixedOne;
   for (const SignalState& sig : frame.signals) {
     const auto it = m.stretch_of_lane.find(sig.lane_id);
     if (it == m.stretch_of_lane.end() || it->second < 0) {
@@ -600,51 +861,62 @@ void BevRasterizer::draw_dyn(const Frame& frame, const Pose& ego_pose) {
     }
     const Element& e = m.stretches[static_cast<std::size_t>(it->second)];
     if (!view.overlaps(e.box)) continue;
-    points_.resize(2 * static_cast<std::size_t>(e.count));
-    for (std::uint32_t i = 0; i < e.count; ++i) {
-      const Vec2& p = m.points[e.begin + i];
-      points_[2 * i] = to_fixed(t.a00 * p.x() + t.a01 * p.y() + t.a02);
-      points_[2 * i + 1] = to_fixed(t.a10 * p.x() + t.a11 * p.y() + t.a12);
-    }
-    const cv::Point* pts = reinterpret_cast<const cv::Point*>(points_.data());
-    const int n = static_cast<int>(e.count);
     const std::uint8_t level = sig.color == SignalColor::red      ? red
                                : sig.color == SignalColor::yellow ? yellow
                                                                   : green;
-    if (e.convex) {
-      cv::fillConvexPoly(signals, pts, n, cv::Scalar(level), cv::LINE_AA, kShift);
-    } else {
-      cv::fillPoly(signals, &pts, &n, 1, cv::Scalar(level), cv::LINE_AA, kShift);
+    const Vec2* pts = m.points.data() + e.begin;
+    const std::uint32_t count = e.count;
+    for (std::uint32_t i = 0; i + 1 < count / 2; ++i) {
+      const Vec2* corner[4] = {&pts[i], &pts[i + 1], &pts[count - 2 - i], &pts[count - 1 - i]};
+      double u[4], v[4];
+      for (int k = 0; k < 4; ++k) {
+        u[k] = (t.a00 * corner[k]->x() + t.a01 * corner[k]->y() + t.a02) * kInvFixed;
+        v[k] = (t.a10 * corner[k]->x() + t.a11 * corner[k]->y() + t.a12) * kInvFixed;
+      }
+      bev_detail::QuadCoverage q;
+      if (prepare_quad(u, v, 4, h, q)) {
+        stats_.dyn_pixels += bev_detail::fill_quad(q, level, signals, w, signal_spans.lo.data(),
+                                                   signal_spans.hi.data());
+        continue;
+      }
+      static constexpr int kTriangles[2][3] = {{0, 1, 2}, {0, 2, 3}};
+      for (const auto& tri : kTriangles) {
+        const double tu[3] = {u[tri[0]], u[tri[1]], u[tri[2]]};
+        const double tv[3] = {v[tri[0]], v[tri[1]], v[tri[2]]};
+        if (prepare_quad(tu, tv, 3, h, q))
+          stats_.dyn_pixels += bev_detail::fill_quad(q, level, signals, w, signal_spans.lo.data(),
+                                                     signal_spans.hi.data());
+      }
     }
     ++stats_.signals_drawn;
   }
 
-  // 2. ch1: every actor's footprint, then the ego's on top.
+  // 2. ch1: every actor's footprint, then the ego's on top. Culling needs only the centre and
+  // the half diagonal, so the corners are computed for the actors that are drawn.
   const double min_extent = config_.min_actor_extent_m;
   const double cull_u_lo = -kCullMarginPx, cull_u_hi = w - 1 + kCullMarginPx;
   const double cull_v_lo = -kCullMarginPx, cull_v_hi = h - 1 + kCullMarginPx;
+  const double inv_ps = 1.0 / ps;
   auto draw_box = [&](const Actor& a, std::uint8_t level) {
     if (!a.pose.is_finite() || !std::isfinite(a.length) || !std::isfinite(a.width))
       throw Error("BevRasterizer::dyn: actor '" + a.id + "': pose or size is not finite");
-    // Centre and axes in pixels (fixed point); the actor's heading in the raster is
-    // (cos r, -sin r) because v points to the ego's right.
-    const double cu = t.a00 * a.pose.x + t.a01 * a.pose.y + t.a02;
-    const double cv_ = t.a10 * a.pose.x + t.a11 * a.pose.y + t.a12;
-    const double hl = 0.5 * std::max(a.length, min_extent) / ps * kFixedOne;
-    const double hw = 0.5 * std::max(a.width, min_extent) / ps * kFixedOne;
-    const double radius = std::hypot(hl, hw);
-    if (cu + radius < cull_u_lo * kFixedOne || cu - radius > cull_u_hi * kFixedOne ||
-        cv_ + radius < cull_v_lo * kFixedOne || cv_ - radius > cull_v_hi * kFixedOne)
+    // Centre and axes in pixels; the actor's heading in the raster is (cos r, -sin r) because v
+    // points to the ego's right.
+    const double cu = (t.a00 * a.pose.x + t.a01 * a.pose.y + t.a02) * kInvFixed;
+    const double cv_ = (t.a10 * a.pose.x + t.a11 * a.pose.y + t.a12) * kInvFixed;
+    const double hl = 0.5 * std::max(a.length, min_extent) * inv_ps;
+    const double hw = 0.5 * std::max(a.width, min_extent) * inv_ps;
+    const double radius = hl + hw;  // >= the half diagonal
+    if (cu + radius < cull_u_lo || cu - radius > cull_u_hi || cv_ + radius < cull_v_lo ||
+        cv_ - radius > cull_v_hi)
       return;
     const double r = a.pose.yaw - ego_pose.yaw;
     const double fu = std::cos(r), fv = -std::sin(r);  // forward
     const double lu = fv, lv = -fu;                    // left: forward turned by +90 deg
-    const cv::Point corners[4] = {
-        {to_fixed(cu + hl * fu + hw * lu), to_fixed(cv_ + hl * fv + hw * lv)},
-        {to_fixed(cu - hl * fu + hw * lu), to_fixed(cv_ - hl * fv + hw * lv)},
-        {to_fixed(cu - hl * fu - hw * lu), to_fixed(cv_ - hl * fv - hw * lv)},
-        {to_fixed(cu + hl * fu - hw * lu), to_fixed(cv_ + hl * fv - hw * lv)}};
-    cv::fillConvexPoly(actors, corners, 4, cv::Scalar(level), cv::LINE_AA, kShift);
+    bev_detail::QuadCoverage q;
+    prepare_box(cu, cv_, hl, hw, fu, fv, lu, lv, h, q);
+    stats_.dyn_pixels +=
+        bev_detail::fill_quad(q, level, actors, w, actor_spans.lo.data(), actor_spans.hi.data());
     ++stats_.actors_drawn;
   };
   const std::uint8_t vehicle = level_of(config_.vehicle), vulnerable = level_of(config_.vulnerable);
@@ -653,13 +925,40 @@ void BevRasterizer::draw_dyn(const Frame& frame, const Pose& ego_pose) {
   if (config_.draw_ego) draw_box(frame.ego, level_of(config_.ego));
 }
 
+void BevRasterizer::dyn_to_float(Bev& out) const {
+  // Zeros everywhere (one memset per channel, the fastest way to write them), then the painted
+  // spans, skipping their blank stretches.
+  const int w = config_.width_px, h = config_.height_px;
+  for (int c : {Bev::kActors, Bev::kSignals}) {
+    float* dst = out.channel(c);
+    const std::uint8_t* src = planes_[c].data();
+    const DynSpans& spans = spans_[c - 1];
+    std::memset(dst, 0, sizeof(float) * static_cast<std::size_t>(w) * h);
+    for (int v = 0; v < h; ++v)
+      if (spans.lo[v] <= spans.hi[v]) {
+        const std::size_t at = static_cast<std::size_t>(v) * w + spans.lo[v];
+        bev_detail::levels_to_values_over_zeros(
+            src + at, dst + at, static_cast<std::size_t>(spans.hi[v] - spans.lo[v] + 1));
+      }
+  }
+}
+
+void BevRasterizer::env_to_float(const Pose& ego_pose, float* out) {
+  if (uses_tiles()) {
+    const bev_detail::NearestMap map = fill_mosaic(ego_pose);
+    bev_detail::sample_nearest(mosaic_view(), map, config_.width_px, config_.height_px, out);
+  } else {
+    draw_env(ego_pose);
+    bev_detail::levels_to_values(planes_[Bev::kRoad].data(), out, planes_[Bev::kRoad].size());
+  }
+}
+
 void BevRasterizer::env(const Pose& ego_pose, Bev& out) {
   check_finite_pose(ego_pose, "env");
-  draw_env(ego_pose);
   out.resize(config_.height_px, config_.width_px);
+  env_to_float(ego_pose, out.channel(Bev::kRoad));
   const std::size_t n = planes_[0].size();
-  levels_to_float(planes_[Bev::kRoad].data(), out.channel(Bev::kRoad), n);
-  std::fill(out.channel(Bev::kActors), out.channel(Bev::kActors) + 2 * n, 0.0f);
+  std::memset(out.channel(Bev::kActors), 0, 2 * n * sizeof(float));
 }
 
 void BevRasterizer::dyn(const Frame& frame, const Pose& ego_pose, Bev& out) {
@@ -667,26 +966,30 @@ void BevRasterizer::dyn(const Frame& frame, const Pose& ego_pose, Bev& out) {
   draw_dyn(frame, ego_pose);
   out.resize(config_.height_px, config_.width_px);
   const std::size_t n = planes_[0].size();
-  std::fill(out.channel(Bev::kRoad), out.channel(Bev::kRoad) + n, 0.0f);
-  levels_to_float(planes_[Bev::kActors].data(), out.channel(Bev::kActors), n);
-  levels_to_float(planes_[Bev::kSignals].data(), out.channel(Bev::kSignals), n);
+  std::memset(out.channel(Bev::kRoad), 0, sizeof(float) * n);
+  dyn_to_float(out);
 }
 
 void BevRasterizer::full(const Frame& frame, const Pose& ego_pose, Bev& out) {
   check_finite_pose(ego_pose, "full");
-  draw_env(ego_pose);
-  draw_dyn(frame, ego_pose);
   out.resize(config_.height_px, config_.width_px);
-  const std::size_t n = planes_[0].size();
-  for (int c = 0; c < Bev::kChannels; ++c) levels_to_float(planes_[c].data(), out.channel(c), n);
+  env_to_float(ego_pose, out.channel(Bev::kRoad));
+  draw_dyn(frame, ego_pose);
+  dyn_to_float(out);
 }
 
 void BevRasterizer::full_u8(const Frame& frame, const Pose& ego_pose,
                             std::vector<std::uint8_t>& out) {
   check_finite_pose(ego_pose, "full_u8");
-  draw_env(ego_pose);
-  draw_dyn(frame, ego_pose);
   const std::size_t n = planes_[0].size();
+  if (uses_tiles()) {
+    const bev_detail::NearestMap map = fill_mosaic(ego_pose);
+    bev_detail::sample_nearest_levels(mosaic_view(), map, config_.width_px, config_.height_px,
+                                      planes_[Bev::kRoad].data());
+  } else {
+    draw_env(ego_pose);
+  }
+  draw_dyn(frame, ego_pose);
   out.resize(3 * n);
   for (int c = 0; c < Bev::kChannels; ++c) std::memcpy(out.data() + c * n, planes_[c].data(), n);
 }

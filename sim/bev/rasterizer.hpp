@@ -15,7 +15,7 @@
 //       ch2 signals (dynamic):     lanes controlled by a signal: red 1.0, yellow 0.6, green 0.3
 //     Drawing is anti-aliased with sub-pixel precision, so edge pixels hold fractional values
 //     between the background and the element's intensity; interior pixels hold the intensity
-//     exactly.
+//     exactly (see "How it draws").
 //   - The output buffer is float (3, H, W), channel-major then row-major, in [0, 1]: element
 //     (c, v, u) is data[(c * H + v) * W + u]. It can be copied into a (3, H, W) tensor as is.
 //
@@ -28,6 +28,40 @@
 // The static layer depends only on the map and a pose: `env(ego_pose)` never looks at a Frame
 // or at SUMO, so it renders the map at any pose, including one the ego has not reached yet (a
 // predicted or planned pose). This is the paper's experience rasterizer.
+//
+// How it draws.
+//   Static layer (ch0), BevEnvSource::tiles (the default). The map is drawn once, lazily, into
+//   world-aligned tiles of 128 x 128 px at the raster's pixel size (OpenCV's LINE_AA polygons
+//   and lines, as `polygons` draws a view), kept in a cache that copies of the rasterizer share
+//   (1024 tiles, 16 MB, least recently used out). A view takes each pixel from the tile pixel
+//   under its centre (nearest, no blending), through a mosaic of the tiles it needs that only
+//   changes when the ego reaches new tiles (sim/bev/kernels.hpp). Why this design: drawing the
+//   polygons every frame (`polygons`) cost 57 us of a 90 us frame; one pre-rendered picture of
+//   the whole map warped by cv::warpAffine costs 100 us (nearest) to 170 us (bilinear), more
+//   than drawing; bilinear resampling also blurs the 1 px lane boundaries; and a cache by pose
+//   only helps when the same pose comes back (the loop draws each tick at a new one).
+//   Tolerance against `polygons` (tests/sim/bev/rasterizer_test.cpp, BevTiles.*): the view's
+//   pixel grid is up to half a pixel off the world's, so element edges move by up to half a
+//   pixel and their anti-aliased pixels change; interiors do not. Measured on 60 poses of the
+//   demo intersection: 88.5% of ch0 pixels bit for bit equal (at least 80% in every frame),
+//   99.997% of interior pixels (3 x 3 uniform), no pixel off by more than 0.8 (a lane boundary
+//   moved by a pixel); on the 1054 expert frames of the smoke scenarios 89.3% equal, mean
+//   |difference| 0.009. With the ego on the world's pixel grid facing east the two are equal.
+//   BevEnvSource::polygons keeps drawing every frame, for reference; views with a diagonal over
+//   1900 px (squares over 1356 px) draw that way too, since their mosaic would not stay cached.
+//   Dynamic layer (ch1, ch2). Every actor's box (and each segment of a signal stretch) is a
+//   convex quad filled by the rasterizer's own SIMD code, only over the pixels it reaches:
+//   alpha = clamp(1.15 + d, 0, 1), d the signed distance in pixels from the pixel centre to the
+//   quad (> 0 inside), so pixel centres inside or within 0.15 px of the quad get the intensity
+//   exactly and the fringe fades out linearly to 1.15 px outside; a later quad is blended over
+//   an earlier one as p += ((level - p) a + 128) >> 8, a = round(256 alpha). That is the edge
+//   profile of OpenCV's LINE_AA fill, which drew the boxes before (0.5 at 0.65 px outside, the
+//   tail at 1.1 to 1.5 px clipped): on the smoke scenarios' frames 99.0% (ch1) and 99.4% (ch2)
+//   of the pixels are as OpenCV drew them. The 8-bit planes are cleared only where the last
+//   frame painted, and only painted spans are converted to floats (the rest of ch1 and ch2 is
+//   one memset of zeros).
+//   Every kernel has AVX-512, AVX2 and scalar versions, picked at run time ($BEVSIM_BEV_SIMD
+//   caps the choice), and they give the same bytes.
 #pragma once
 
 #include <cstdint>
@@ -46,6 +80,17 @@ constexpr int kBevLevels = 250;
 
 // The float intensity of 8-bit level q (q / 250, correctly rounded). q in [0, 255].
 float bev_level_value(std::uint8_t q);
+
+// Where the static layer (ch0) comes from.
+enum class BevEnvSource : std::uint8_t {
+  // The map is drawn once, lazily, into world-aligned tiles at the raster's pixel size, and each
+  // view samples them at the nearest pixel (see "How it draws" above). The default.
+  tiles,
+  // Every call draws the map's polygons at the exact pose: the reference that `tiles` is tested
+  // against, and the fallback for views with a diagonal over 1900 px (their mosaic would not fit
+  // in cache).
+  polygons,
+};
 
 // How a BEV raster is laid out and painted. Defaults follow docs/DESIGN.md.
 struct BevConfig {
@@ -67,6 +112,8 @@ struct BevConfig {
   float red = 1.0f;
   float yellow = 0.6f;
   float green = 0.3f;
+
+  BevEnvSource env_source = BevEnvSource::tiles;  // how env draws ch0
 
   bool draw_ego = true;  // paint the ego's footprint in ch1
   // Length of the end of a signal-controlled lane that ch2 colours, in m (> 0); the whole lane
@@ -113,23 +160,33 @@ struct BevStats {
   int actors_drawn = 0;        // actors (and the ego) that survived culling in the last dyn
   int signals_drawn = 0;       // signal states painted in the last dyn
   int signals_skipped = 0;     // signal states on lanes the map lacks or that are not drivable
+  int dyn_pixels = 0;          // ch1 and ch2 pixels the last dyn visited (actors and signals)
+  int tiles_rendered = 0;      // map tiles drawn from polygons in the last env (0 once the
+                               // tiles around a pose are cached; always 0 with `polygons`)
 };
+
+namespace bev_detail {  // internals of the rasterizer (sim/bev/rasterizer.cpp, kernels.hpp)
+struct Box;
+struct View;
+struct RasterFromWorld;
+struct Tile;
+class TileCache;
+struct NearestMap;
+struct MosaicView;
+}  // namespace bev_detail
 
 // Rasterizes one road map at any ego pose, and frames on top of it.
 //
-// Built once per RoadMap, it draws each frame directly with OpenCV's anti-aliased, sub-pixel
-// (8 fraction bits) polygon and line drawing into 8-bit planes, and converts them to floats.
-// The constructor prepares the map so that a call only transforms and draws what the raster
-// shows: side-by-side lanes of one edge become one band, internal lanes that their junction's
-// polygon covers are left to it, duplicate boundaries (two neighbouring lanes share one) are
-// dropped, long lanes are cut into pieces, the signal stretches are precomputed, and every
-// element is indexed in a uniform grid (32 m cells) for culling. (Pre-rendering the whole map
-// and warping each view was measured too: the warp alone costs more than drawing, and bilinear
-// resampling blurs 1 px lane boundaries; see tests/bench/bev_bench.cpp.)
+// Built once per RoadMap. The constructor prepares the map so that drawing only transforms and
+// draws what it shows: side-by-side lanes of one edge become one band, internal lanes that their
+// junction's polygon covers are left to it, duplicate boundaries (two neighbouring lanes share
+// one) are dropped, long lanes are cut into pieces, the signal stretches are precomputed, and
+// every element is indexed in a uniform grid (32 m cells) for culling; the static layer is then
+// drawn into tiles as views need them (see "How it draws" above).
 //
-// The rasterizer keeps its own scratch planes, so calls on one object must not run
-// concurrently; copies share the immutable map data and get their own scratch (use one copy
-// per thread). It keeps no reference to the RoadMap.
+// The rasterizer keeps its own scratch planes and mosaic, so calls on one object must not run
+// concurrently; copies share the immutable map data and the tile cache (which is thread-safe)
+// and get their own scratch (use one copy per thread). It keeps no reference to the RoadMap.
 class BevRasterizer {
  public:
   // Validates `config` (bevsim::Error naming the field). The map must be finalized.
@@ -162,14 +219,44 @@ class BevRasterizer {
 
   struct StaticMap;  // immutable, shared between copies (defined in bev.cpp)
 
+  // Whether env samples map tiles (BevEnvSource::tiles and a view small enough for them).
+  bool uses_tiles() const;
+
  private:
+  struct SlotTag {
+    int tx = 0, ty = 0;  // the tile held by a mosaic slot
+    bool filled = false;
+  };
+  void cull(const bev_detail::Box& world_box, const bev_detail::View* view);
+  void draw_elements(const bev_detail::RasterFromWorld& t, cv::Mat& target);
   void draw_env(const Pose& ego_pose);
+  std::shared_ptr<const bev_detail::Tile> render_tile(int tx, int ty);
+  bev_detail::NearestMap fill_mosaic(const Pose& ego_pose);
+  bev_detail::MosaicView mosaic_view() const;
+  void env_to_float(const Pose& ego_pose, float* out);
   void draw_dyn(const Frame& frame, const Pose& ego_pose);
+  void dyn_to_float(Bev& out) const;
 
   BevConfig config_;
   std::shared_ptr<const StaticMap> map_;
+  // Map tiles, shared by copies (thread-safe), and this copy's mosaic of them: mosaic_tiles_ x
+  // mosaic_tiles_ slots of kTilePx^2 8-bit levels, 2^mosaic_log2_ pixels a side (kernels.hpp).
+  std::shared_ptr<bev_detail::TileCache> tiles_;
+  std::vector<std::uint8_t> mosaic_;
+  std::vector<std::int32_t> mosaic_uniform_;  // Tile::uniform of the slots, (side / 16)^2
+  std::vector<float> mosaic_uniform_quad_;    // MosaicView::uniform_quad of those
+  int mosaic_tiles_ = 0;
+  int mosaic_log2_ = 0;
+  std::vector<SlotTag> slot_tags_;
+  std::vector<std::uint8_t> canvas_;  // a tile being rendered, with its margin
   // Scratch, one 8-bit H x W plane per channel (ch0, ch1, ch2), and culling state.
   std::vector<std::uint8_t> planes_[3];
+  // Per row of ch1 and ch2, the columns [lo, hi] the last dyn painted (lo > hi: none): only
+  // those are cleared and converted.
+  struct DynSpans {
+    std::vector<int> lo, hi;
+  };
+  DynSpans spans_[2];
   std::vector<std::uint32_t> visit_stamp_;  // per static element, last query that saw it
   std::uint32_t query_ = 0;
   std::vector<std::uint32_t> visible_;  // element ids of the current query

@@ -24,6 +24,9 @@
 // `SignalColor` value, as integers.
 //
 // Doubles are stored as 8-byte IEEE REAL values and read back bit for bit (-0.0 included).
+// Tables are STRICT (each column's type is enforced on insert; see sim/log/schema.cpp), and the
+// reader checks every value's type as it reads it, so logs made before the tables were STRICT
+// read the same, and a value of the wrong type is an error naming the scene, frame and column.
 // The map is not stored: it is rebuilt from the run's network file, and `check_network`
 // refuses a file whose content hash differs from the recorded one.
 //
@@ -159,8 +162,14 @@ class LogReader {
   LogReader& operator=(LogReader&&) noexcept;
   ~LogReader();
 
-  // Every committed scene, ordered by id.
+  // Every committed scene, ordered by id. Throws bevsim::Error naming the scene when a value has
+  // the wrong type or the scene does not lie inside its run.
   std::vector<SceneMeta> scenes() const;
+  // Checks that every run with a scene has all its frames stored (ids first_frame_id ..
+  // first_frame_id + frame_count - 1, one per index). Throws bevsim::Error naming the run and its
+  // scenes otherwise. One pass over the frame index; `logs info` calls it so that it never
+  // counts frames that are not there.
+  void check_stored_frames() const;
   // One scene by id; throws bevsim::Error if there is none.
   SceneMeta scene(std::int64_t scene_id) const;
   // Frames [offset, offset + count) of a scene (count < 0: to the end). Throws bevsim::Error on
@@ -202,6 +211,7 @@ struct LogSummary {
   std::map<std::string, Family> families;  // by scenario_family()
 };
 
+// Checks the stored frames first (LogReader::check_stored_frames).
 LogSummary summarize_log(const LogReader& reader);
 
 }  // namespace bevsim

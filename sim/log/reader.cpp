@@ -1,5 +1,6 @@
 // LogReader and FrameCursor: scenes and their frames read back from a log, checked as they
 // are read (a missing frame, an out-of-range kind or a foreign file is an error naming it).
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 
@@ -22,11 +23,46 @@ namespace {
 
 constexpr const char* kSceneQuery =
     "SELECT s.id, s.run_id, r.scenario, r.seed, r.network_path, r.network_hash, r.dt, "
-    "s.duration, s.frame_count, s.ego_id, s.first_frame, s.last_frame, r.first_frame_id "
+    "s.duration, s.frame_count, s.ego_id, s.first_frame, s.last_frame, r.first_frame_id, "
+    "r.frame_count "
     "FROM scene s JOIN run r ON r.id = s.run_id";
 
-// Fills `m` from a row of kSceneQuery and returns the scene's first frame id.
-std::int64_t scene_from_row(sqlite3_stmt* s, SceneMeta& m) {
+// Fills `m` from a row of kSceneQuery, after checking each value's type and that the scene lies
+// inside its run, and returns the scene's first frame id. Throws bevsim::Error naming the scene.
+std::int64_t scene_from_row(const Connection& c, sqlite3_stmt* s, SceneMeta& m) {
+  static const char* const names[] = {"scene.id",
+                                      "scene.run_id",
+                                      "run.scenario",
+                                      "run.seed",
+                                      "run.network_path",
+                                      "run.network_hash",
+                                      "run.dt",
+                                      "scene.duration",
+                                      "scene.frame_count",
+                                      "scene.ego_id",
+                                      "scene.first_frame",
+                                      "scene.last_frame",
+                                      "run.first_frame_id",
+                                      "run.frame_count"};
+  enum Kind { integer, text, number };
+  static const Kind kinds[] = {integer, integer, text, integer, text,    text,    number,
+                               number,  integer, text, integer, integer, integer, integer};
+  const std::string scene =
+      "scene " + (holds_integer(s, 0) ? std::to_string(sqlite3_column_int64(s, 0)) : "?");
+  auto corrupt = [&](const std::string& why) -> void {
+    throw Error(c.path + ": corrupt log: " + scene + ": " + why);
+  };
+  for (int i = 0; i < 14; ++i) {
+    const bool ok = kinds[i] == integer ? holds_integer(s, i)
+                    : kinds[i] == text  ? holds_text(s, i)
+                                        : holds_number(s, i);
+    if (!ok)
+      corrupt(std::string(names[i]) + " is " + storage_class_name(sqlite3_column_type(s, i)) +
+              ", not " +
+              (kinds[i] == integer ? "INTEGER"
+               : kinds[i] == text  ? "TEXT"
+                                   : "a number"));
+  }
   m.id = sqlite3_column_int64(s, 0);
   m.run_id = sqlite3_column_int64(s, 1);
   m.scenario = column_text(s, 2);
@@ -39,6 +75,19 @@ std::int64_t scene_from_row(sqlite3_stmt* s, SceneMeta& m) {
   m.ego_id = column_text(s, 9);
   m.first_frame = sqlite3_column_int64(s, 10);
   m.last_frame = sqlite3_column_int64(s, 11);
+  const std::int64_t run_frames = sqlite3_column_int64(s, 13);
+  if (m.scenario.empty() || m.ego_id.empty() || m.network_path.empty())
+    corrupt("an empty scenario, ego id or network");
+  if (!std::isfinite(m.dt) || m.dt <= 0.0)
+    corrupt("run.dt " + std::to_string(m.dt) + " is not a positive tick");
+  if (!std::isfinite(m.duration_s) || m.duration_s < 0.0)
+    corrupt("duration " + std::to_string(m.duration_s) + " s");
+  if (m.first_frame < 0 || m.last_frame < m.first_frame || m.last_frame >= run_frames)
+    corrupt("frames [" + std::to_string(m.first_frame) + ", " + std::to_string(m.last_frame) +
+            "] are not inside the run's " + std::to_string(run_frames) + " frames");
+  if (m.frame_count != m.last_frame - m.first_frame + 1)
+    corrupt("frame_count " + std::to_string(m.frame_count) + " does not match its frames [" +
+            std::to_string(m.first_frame) + ", " + std::to_string(m.last_frame) + "]");
   return sqlite3_column_int64(s, 12) + m.first_frame;
 }
 
@@ -57,6 +106,18 @@ struct FrameCursor::Impl {
 
   [[noreturn]] void corrupt(const std::string& what) const {
     throw Error(c->path + ": corrupt log: scene " + std::to_string(scene_id) + ": " + what);
+  }
+  // Column `col` of the current row as a finite number; `actor` names the row's actor ("" for a
+  // frame row). Cheap on the good path: no string is built unless the value is bad.
+  double real(sqlite3_stmt* st, int col, const char* column, std::int64_t frame_id,
+              const std::string& actor) const {
+    const double v = sqlite3_column_double(st, col);
+    if (holds_number(st, col) && std::isfinite(v)) return v;
+    corrupt("frame id " + std::to_string(frame_id) +
+            (actor.empty() ? "" : ", actor '" + actor + "'") + ": " + column + " is " +
+            (holds_number(st, col) ? "not finite"
+                                   : std::string(storage_class_name(sqlite3_column_type(st, col))) +
+                                         ", not a number"));
   }
   int step(const Stmt& s) const {
     const int rc = sqlite3_step(s.get());
@@ -79,7 +140,7 @@ bool FrameCursor::next(Frame& out) {
   const std::int64_t id = k.next_id;
   if (k.step(k.frames) != SQLITE_ROW || sqlite3_column_int64(k.frames.get(), 0) != id)
     k.corrupt("frame id " + std::to_string(id) + " is missing");
-  out.t = sqlite3_column_double(k.frames.get(), 1) - k.t0;
+  out.t = k.real(k.frames.get(), 1, "frame.t", id, {}) - k.t0;
 
   // The actor and signal queries run over the whole range in primary-key order; each call
   // consumes the rows of one frame id. Elements of `out` are overwritten in place so that their
@@ -89,6 +150,9 @@ bool FrameCursor::next(Frame& out) {
   sqlite3_stmt* a = k.actors.get();
   while (k.actor_rc == SQLITE_ROW) {
     const std::int64_t fid = sqlite3_column_int64(a, 0);
+    if (!holds_integer(a, 0) || !holds_text(a, 1) || !holds_integer(a, 2))
+      k.corrupt("frame id " + std::to_string(id) +
+                ": an actor row whose frame_id, actor_id or kind has the wrong type");
     if (fid < id) k.corrupt("actor rows out of order");
     if (fid > id) break;
     const auto* id_text = reinterpret_cast<const char*>(sqlite3_column_text(a, 1));
@@ -108,13 +172,13 @@ bool FrameCursor::next(Frame& out) {
     if (kind < 0 || kind > static_cast<std::int64_t>(ActorKind::cyclist))
       k.corrupt("actor '" + dst->id + "' has kind " + std::to_string(kind));
     dst->kind = static_cast<ActorKind>(kind);
-    dst->pose.x = sqlite3_column_double(a, 3);
-    dst->pose.y = sqlite3_column_double(a, 4);
-    dst->pose.yaw = sqlite3_column_double(a, 5);
-    dst->speed = sqlite3_column_double(a, 6);
-    dst->accel = sqlite3_column_double(a, 7);
-    dst->length = sqlite3_column_double(a, 8);
-    dst->width = sqlite3_column_double(a, 9);
+    dst->pose.x = k.real(a, 3, "actor_state.x", id, dst->id);
+    dst->pose.y = k.real(a, 4, "actor_state.y", id, dst->id);
+    dst->pose.yaw = k.real(a, 5, "actor_state.yaw", id, dst->id);
+    dst->speed = k.real(a, 6, "actor_state.speed", id, dst->id);
+    dst->accel = k.real(a, 7, "actor_state.accel", id, dst->id);
+    dst->length = k.real(a, 8, "actor_state.length", id, dst->id);
+    dst->width = k.real(a, 9, "actor_state.width", id, dst->id);
     k.actor_rc = k.step(k.actors);
   }
   out.actors.resize(n_actors);
@@ -124,6 +188,9 @@ bool FrameCursor::next(Frame& out) {
   sqlite3_stmt* s = k.signals.get();
   while (k.signal_rc == SQLITE_ROW) {
     const std::int64_t fid = sqlite3_column_int64(s, 0);
+    if (!holds_integer(s, 0) || !holds_text(s, 1) || !holds_integer(s, 2))
+      k.corrupt("frame id " + std::to_string(id) +
+                ": a signal row whose frame_id, lane_id or state has the wrong type");
     if (fid < id) k.corrupt("signal rows out of order");
     if (fid > id) break;
     if (n_signals == out.signals.size()) out.signals.emplace_back();
@@ -178,7 +245,7 @@ std::vector<SceneMeta> LogReader::scenes() const {
   int rc;
   while ((rc = sqlite3_step(q.get())) == SQLITE_ROW) {
     out.emplace_back();
-    scene_from_row(q.get(), out.back());
+    scene_from_row(c, q.get(), out.back());
   }
   if (rc != SQLITE_DONE) c.fail("cannot list scenes");
   return out;
@@ -192,8 +259,42 @@ SceneMeta LogReader::scene(std::int64_t scene_id) const {
   const int rc = sqlite3_step(q.get());
   if (rc == SQLITE_DONE) throw Error(c.path + ": no scene with id " + std::to_string(scene_id));
   if (rc != SQLITE_ROW) c.fail("cannot read scene " + std::to_string(scene_id));
-  scene_from_row(q.get(), m);
+  scene_from_row(c, q.get(), m);
   return m;
+}
+
+void LogReader::check_stored_frames() const {
+  const Connection& c = *impl_->c;
+  Stmt q(c,
+         "SELECT r.id, r.scenario, r.seed, r.first_frame_id, r.frame_count, count(f.id), "
+         "min(f.id), max(f.id), "
+         "min(f.idx), max(f.idx), (SELECT group_concat(s.id) FROM scene s WHERE s.run_id = r.id) "
+         "FROM run r LEFT JOIN frame f ON f.run_id = r.id "
+         "WHERE r.id IN (SELECT run_id FROM scene) GROUP BY r.id ORDER BY r.id");
+  int rc;
+  while ((rc = sqlite3_step(q.get())) == SQLITE_ROW) {
+    sqlite3_stmt* s = q.get();
+    for (int i : {0, 2, 3, 4, 5})
+      if (!holds_integer(s, i))
+        throw Error(c.path + ": corrupt log: run " + column_text(s, 0) +
+                    ": a column of the run has the wrong type");
+    const std::int64_t first = sqlite3_column_int64(s, 3), expected = sqlite3_column_int64(s, 4);
+    const std::int64_t stored = sqlite3_column_int64(s, 5);
+    const bool whole = stored == expected &&
+                       (expected == 0 || (sqlite3_column_int64(s, 6) == first &&
+                                          sqlite3_column_int64(s, 7) == first + expected - 1 &&
+                                          sqlite3_column_int64(s, 8) == 0 &&
+                                          sqlite3_column_int64(s, 9) == expected - 1));
+    if (!whole)
+      throw Error(c.path + ": corrupt log: run " + column_text(s, 0) + " (scenario " +
+                  column_text(s, 1) + ", seed " + column_text(s, 2) + ") should have " +
+                  std::to_string(expected) + " frames (ids " + std::to_string(first) + ".." +
+                  std::to_string(first + expected - 1) + "), but " +
+                  (stored == expected ? std::string("their ids or indexes are out of place")
+                                      : std::to_string(stored) + " are stored") +
+                  "; its scenes " + column_text(s, 10) + " cannot be read");
+  }
+  if (rc != SQLITE_DONE) c.fail("cannot check the stored frames");
 }
 
 FrameCursor LogReader::frames(std::int64_t scene_id, std::int64_t offset,
@@ -207,7 +308,7 @@ FrameCursor LogReader::frames(std::int64_t scene_id, std::int64_t offset,
     const int rc = sqlite3_step(q.get());
     if (rc == SQLITE_DONE) throw Error(c.path + ": no scene with id " + std::to_string(scene_id));
     if (rc != SQLITE_ROW) c.fail("cannot read scene " + std::to_string(scene_id));
-    first_id = scene_from_row(q.get(), m);
+    first_id = scene_from_row(c, q.get(), m);
   }
   if (count < 0) count = m.frame_count - offset;
   if (offset < 0 || count < 0 || offset + count > m.frame_count)
@@ -225,7 +326,7 @@ FrameCursor LogReader::frames(std::int64_t scene_id, std::int64_t offset,
     Stmt t0(c, "SELECT t FROM frame WHERE id = ?1");
     t0.integer(1, first_id);
     if (sqlite3_step(t0.get()) != SQLITE_ROW) k->corrupt("its first frame is missing");
-    k->t0 = sqlite3_column_double(t0.get(), 0);
+    k->t0 = k->real(t0.get(), 0, "frame.t", first_id, {});
   }
   k->frames = Stmt(c, "SELECT id, t FROM frame WHERE id >= ?1 AND id < ?2 ORDER BY id");
   k->actors = Stmt(c,

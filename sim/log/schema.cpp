@@ -9,51 +9,56 @@
 
 namespace bevsim::log_detail {
 
-// The per-frame doubles (t, x, y, ...) are declared without a type on purpose. A column
-// declared REAL has REAL affinity, and SQLite then stores whole-valued doubles as integers to
-// save space, which turns -0.0 into +0.0 on the way back. Without affinity every value is kept
-// exactly as bound: an 8-byte IEEE REAL (typeof() = 'real'), bit for bit.
-const char* const kLogSchema = R"sql(
-CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE IF NOT EXISTS run(
-  id INTEGER PRIMARY KEY,
-  scenario TEXT NOT NULL,
-  seed INTEGER NOT NULL,
-  network_path TEXT NOT NULL,
-  network_hash TEXT NOT NULL,
-  dt NOT NULL,
-  first_frame_id INTEGER NOT NULL,
-  frame_count INTEGER NOT NULL,
-  created_at TEXT NOT NULL);
-CREATE TABLE IF NOT EXISTS frame(
-  id INTEGER PRIMARY KEY,
-  run_id INTEGER NOT NULL REFERENCES run(id),
-  idx INTEGER NOT NULL,
-  t NOT NULL);
-CREATE UNIQUE INDEX IF NOT EXISTS frame_by_run ON frame(run_id, idx);
-CREATE TABLE IF NOT EXISTS actor_state(
-  frame_id INTEGER NOT NULL,
-  actor_id TEXT NOT NULL,
-  kind INTEGER NOT NULL,
-  x NOT NULL, y NOT NULL, yaw NOT NULL, speed NOT NULL, accel NOT NULL,
-  length NOT NULL, width NOT NULL,
-  PRIMARY KEY(frame_id, actor_id)) WITHOUT ROWID;
-CREATE TABLE IF NOT EXISTS signal_state(
-  frame_id INTEGER NOT NULL,
-  lane_id TEXT NOT NULL,
-  state INTEGER NOT NULL,
-  PRIMARY KEY(frame_id, lane_id)) WITHOUT ROWID;
-CREATE TABLE IF NOT EXISTS scene(
-  id INTEGER PRIMARY KEY,
-  run_id INTEGER NOT NULL REFERENCES run(id),
-  ego_id TEXT NOT NULL,
-  first_frame INTEGER NOT NULL,
-  last_frame INTEGER NOT NULL,
-  frame_count INTEGER NOT NULL,
-  duration NOT NULL);
-CREATE INDEX IF NOT EXISTS scene_by_run ON scene(run_id);
-CREATE INDEX IF NOT EXISTS scene_by_ego ON scene(ego_id);
-)sql";
+// Every table is STRICT (SQLite 3.37+), so a value of the wrong type (TEXT in an INTEGER
+// column, ...) is refused on insert. The doubles (t, x, y, ...) are the exception in form, not in
+// effect: a STRICT REAL column stores a whole-valued double as an integer, which turns -0.0 into
+// +0.0 on the way back, so they are declared ANY with a CHECK that the stored type is 'real'. An
+// ANY column applies no conversion: every value is kept exactly as bound, an 8-byte IEEE REAL,
+// bit for bit. Logs written before the tables were STRICT have the same columns without these
+// checks; the reader checks every value's type as it reads it, so both kinds read the same.
+#define BEVSIM_REAL(column) column " ANY NOT NULL CHECK(typeof(" column ") = 'real')"
+const char* const kLogSchema =
+    "CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL) STRICT;\n"
+    "CREATE TABLE IF NOT EXISTS run(\n"
+    "  id INTEGER PRIMARY KEY,\n"
+    "  scenario TEXT NOT NULL,\n"
+    "  seed INTEGER NOT NULL,\n"
+    "  network_path TEXT NOT NULL,\n"
+    "  network_hash TEXT NOT NULL,\n"
+    "  " BEVSIM_REAL("dt") ",\n"
+    "  first_frame_id INTEGER NOT NULL,\n"
+    "  frame_count INTEGER NOT NULL,\n"
+    "  created_at TEXT NOT NULL) STRICT;\n"
+    "CREATE TABLE IF NOT EXISTS frame(\n"
+    "  id INTEGER PRIMARY KEY,\n"
+    "  run_id INTEGER NOT NULL REFERENCES run(id),\n"
+    "  idx INTEGER NOT NULL,\n"
+    "  " BEVSIM_REAL("t") ") STRICT;\n"
+    "CREATE UNIQUE INDEX IF NOT EXISTS frame_by_run ON frame(run_id, idx);\n"
+    "CREATE TABLE IF NOT EXISTS actor_state(\n"
+    "  frame_id INTEGER NOT NULL,\n"
+    "  actor_id TEXT NOT NULL,\n"
+    "  kind INTEGER NOT NULL,\n"
+    "  " BEVSIM_REAL("x") ", " BEVSIM_REAL("y") ", " BEVSIM_REAL("yaw") ",\n"
+    "  " BEVSIM_REAL("speed") ", " BEVSIM_REAL("accel") ",\n"
+    "  " BEVSIM_REAL("length") ", " BEVSIM_REAL("width") ",\n"
+    "  PRIMARY KEY(frame_id, actor_id)) STRICT, WITHOUT ROWID;\n"
+    "CREATE TABLE IF NOT EXISTS signal_state(\n"
+    "  frame_id INTEGER NOT NULL,\n"
+    "  lane_id TEXT NOT NULL,\n"
+    "  state INTEGER NOT NULL,\n"
+    "  PRIMARY KEY(frame_id, lane_id)) STRICT, WITHOUT ROWID;\n"
+    "CREATE TABLE IF NOT EXISTS scene(\n"
+    "  id INTEGER PRIMARY KEY,\n"
+    "  run_id INTEGER NOT NULL REFERENCES run(id),\n"
+    "  ego_id TEXT NOT NULL,\n"
+    "  first_frame INTEGER NOT NULL,\n"
+    "  last_frame INTEGER NOT NULL,\n"
+    "  frame_count INTEGER NOT NULL,\n"
+    "  " BEVSIM_REAL("duration") ") STRICT;\n"
+    "CREATE INDEX IF NOT EXISTS scene_by_run ON scene(run_id);\n"
+    "CREATE INDEX IF NOT EXISTS scene_by_ego ON scene(ego_id);\n";
+#undef BEVSIM_REAL
 
 std::string column_text(sqlite3_stmt* s, int i) {
   // sqlite3_column_text returns NULL for an SQL NULL; a std::string from nullptr is UB.
@@ -61,6 +66,21 @@ std::string column_text(sqlite3_stmt* s, int i) {
   return p ? std::string(reinterpret_cast<const char*>(p),
                          static_cast<std::size_t>(sqlite3_column_bytes(s, i)))
            : std::string();
+}
+
+const char* storage_class_name(int sqlite_type) {
+  switch (sqlite_type) {
+    case SQLITE_INTEGER:
+      return "INTEGER";
+    case SQLITE_FLOAT:
+      return "REAL";
+    case SQLITE_TEXT:
+      return "TEXT";
+    case SQLITE_BLOB:
+      return "BLOB";
+    default:
+      return "NULL";
+  }
 }
 
 void check_sqlite_header(const std::string& path) {

@@ -81,6 +81,22 @@ class Stmt {
 // The text of column i of the current row ("" for NULL).
 std::string column_text(sqlite3_stmt* s, int i);
 
+// The storage class of a column's value as SQL names it ("TEXT", "NULL", ...), for messages.
+const char* storage_class_name(int sqlite_type);
+
+// Whether column i of the current row holds a number (REAL or INTEGER) / an INTEGER / TEXT.
+// The reader checks every value with these before using it: STRICT tables refuse a value of the
+// wrong type on insert, but a log written before they were STRICT accepts anything, and
+// sqlite3_column_double() would read TEXT 'abc' as 0.0.
+inline bool holds_number(sqlite3_stmt* s, int i) {
+  const int type = sqlite3_column_type(s, i);
+  return type == SQLITE_FLOAT || type == SQLITE_INTEGER;
+}
+inline bool holds_integer(sqlite3_stmt* s, int i) {
+  return sqlite3_column_type(s, i) == SQLITE_INTEGER;
+}
+inline bool holds_text(sqlite3_stmt* s, int i) { return sqlite3_column_type(s, i) == SQLITE_TEXT; }
+
 // SQLite, given a short file of garbage, may take it for an empty database and write over it.
 // This checks the 16-byte header first and refuses such a file before SQLite touches it.
 void check_sqlite_header(const std::string& path);

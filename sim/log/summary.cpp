@@ -17,6 +17,7 @@ std::string scenario_family(const std::string& scenario) {
 
 LogSummary summarize_log(const LogReader& reader) {
   LogSummary out;
+  reader.check_stored_frames();
   std::set<std::int64_t> runs;
   for (const SceneMeta& s : reader.scenes()) {
     const double hours = s.duration_s / 3600.0;

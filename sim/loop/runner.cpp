@@ -3,6 +3,7 @@
 // and step SUMO, snapshot the frame) -> score -> record, then schedules the next tick.
 #include "sim/loop/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -14,6 +15,7 @@
 #include "sim/score/metrics.hpp"
 #include "sim/score/scorer.hpp"
 #include "sim/sumo/sumo_world.hpp"
+#include "sim/world/route.hpp"
 
 namespace bevsim {
 
@@ -49,6 +51,11 @@ long tick_count(const Scenario& scenario, const RunOptions& options) {
 }
 
 }  // namespace
+
+planner::Limits limits_for(const VehicleDynamics& ego) {
+  return planner::Limits::from_vtype(ego.accel, ego.decel, ego.emergency_decel, ego.length,
+                                     ego.max_speed, ego.sigma);
+}
 
 std::uint64_t frame_digest(const Frame& frame, std::uint64_t h) {
   h = mix_double(h, frame.t);
@@ -103,11 +110,18 @@ class ClosedLoopPass {
                  const ReferenceRun& reference, ScenarioResult& result)
       : scenario_(scenario), policy_(policy), options_(options), reference_(reference), result_(result),
         world_(scenario, seed, make_sumo_options(options)),
-        scorer_(world_.road_map(), reference_polyline(reference)) {}
+        scorer_(world_.road_map(), reference_polyline(reference)),
+        limits_(options.limits ? *options.limits : limits_for(world_.ego_dynamics())) {
+    if (const std::string why = limits_.validate(); !why.empty())
+      throw Error("scenario " + scenario.name + ": the ego's planner " + why);
+  }
 
   void run() {
     policy_.begin_run(world_.road_map());
     ego_route_ = world_.ego_route();
+    // Progress is measured along the ego's route, from where it starts.
+    const RoutePath route = build_route_path(world_.road_map(), ego_route_, reference_.frames.front().ego.pose);
+    if (route.points.size() >= 2) scorer_.set_route(route.points);
     // The closed-loop pass lasts as long as the reference pass did.
     last_tick_ = static_cast<long>(reference_.frames.size()) - 1;
     dt_us_ = to_us(scenario_.step_length_s);
@@ -169,25 +183,38 @@ class ClosedLoopPass {
     input.history = &history_;
     input.map = &world_.road_map();
     input.ego_route = &ego_route_;
-    input.reference = &reference_.frames;
     input.tick = k;
     input.dt = scenario_.step_length_s;
     Decision decision;
     try {
-      decision = policy_.decide(input);
+      // Only a ReferencePolicy sees the reference pass (the logged future).
+      if (auto* follower = dynamic_cast<ReferencePolicy*>(&policy_))
+        decision = follower->decide_on_reference(input, reference_.frames);
+      else
+        decision = policy_.decide(input);
       check_decision(decision);
     } catch (const std::exception& e) {
       decision.valid = false;
       decision.error = e.what();
     }
+    ++planner_record_.decisions;
     if (!decision.valid) {
       ++result_.counters["policy_failures"];
+      ++planner_record_.policy_failures;
       result_.events.push_back({"policy_failure", history_.back().t, "", decision.error,
                                 history_.back().ego.pose.x, history_.back().ego.pose.y});
       plan_braking(k);
+      count_braking(true);
       return;
     }
-    plan_from_decision(k, decision);
+    count_braking(plan_from_decision(k, decision));
+  }
+
+  // The planner's record: the current run of consecutive braking decisions and the longest.
+  void count_braking(bool braking) {
+    brake_run_ = braking ? brake_run_ + 1 : 0;
+    const double run_s = brake_run_ * options_.decide_every * scenario_.step_length_s;
+    planner_record_.longest_brake_s = std::max(planner_record_.longest_brake_s, run_s);
   }
 
   // The ego's state at decision tick k: from the plan it is following (so that consecutive plans
@@ -209,7 +236,8 @@ class ClosedLoopPass {
   }
 
   // Turns the policy's waypoints (ego frame) into a feasible min-jerk trajectory (world frame).
-  void plan_from_decision(long k, const Decision& decision) {
+  // Returns true when the ego brakes instead (the planner's fallback or an invalid request).
+  bool plan_from_decision(long k, const Decision& decision) {
     const Pose ego = history_.back().ego.pose;
     planner::PlanRequest request;
     double theta = 0.0;
@@ -218,30 +246,44 @@ class ClosedLoopPass {
     request.a0 = a0;  // fixed, so that consecutive plans join with continuous acceleration
     request.theta0 = theta;
     request.dt_s = kDecisionDt;
-    request.limits = options_.limits;
+    request.limits = limits_;
     request.waypoints.reserve(decision.waypoints_ego.size());
     for (const Vec2& w : decision.waypoints_ego) request.waypoints.push_back(world_from_body(ego, w));
     planner::PlanResult plan = planner_.plan(request);
     if (!plan.valid()) {
       ++result_.counters["planner_failures"];
+      ++planner_record_.policy_failures;
       result_.events.push_back({"planner_failure", history_.back().t, "", plan.error, ego.x, ego.y});
       plan_braking(k);
-      return;
+      return true;
     }
-    if (plan.status != planner::PlanStatus::ok) ++result_.counters[std::string("planner_") + to_string(plan.status)];
+    switch (plan.status) {
+      case planner::PlanStatus::ok: ++planner_record_.ok; break;
+      case planner::PlanStatus::soft: ++planner_record_.soft; break;
+      case planner::PlanStatus::stretched: ++planner_record_.stretched; break;
+      case planner::PlanStatus::infeasible: ++planner_record_.infeasible; break;
+      case planner::PlanStatus::invalid_input: break;  // handled above
+    }
+    if (plan.status != planner::PlanStatus::ok) {
+      ++result_.counters[std::string("planner_") + to_string(plan.status)];
+      // Why it left the exact rung: the bounds that the hard-waypoint solution broke.
+      for (const auto& bound : plan.hard_knots.broken(limits_))
+        ++result_.counters[std::string("planner_not_ok_") + bound.name];
+    }
     if (plan.status == planner::PlanStatus::infeasible)
-      result_.events.push_back({"planner_fallback", history_.back().t, "", "infeasible: braking", ego.x, ego.y});
+      result_.events.push_back({"planner_fallback", history_.back().t, "",
+                                "infeasible (" + plan.hard_knots.violations(limits_) + "): braking", ego.x, ego.y});
     trajectory_ = std::move(plan.trajectory);
     plan_start_tick_ = k;
+    return plan.status == planner::PlanStatus::infeasible;
   }
 
-  // Brakes along the current heading within a_max (after a policy or planner failure).
+  // Brakes along the current heading at the vType's decel (after a policy or planner failure).
   void plan_braking(long k) {
     Eigen::Vector2d p, v, a;
     double theta = 0.0;
     ego_state(k, p, v, a, theta);
-    trajectory_ = planner::braking_trajectory(p, v, options_.limits.a_max, kDecisionHorizon, theta,
-                                              options_.limits.wheelbase);
+    trajectory_ = planner::braking_trajectory(p, v, limits_.decel, kDecisionHorizon, theta, limits_.wheelbase);
     plan_start_tick_ = k;
   }
 
@@ -271,7 +313,8 @@ class ClosedLoopPass {
   }
 
   void finish_scoring() {
-    const ScenarioScore total = scorer_.finish();
+    ScenarioScore total = scorer_.finish();
+    total.extras.planner = planner_record_;
     result_.metrics = valid_metric_values(closed_loop_metrics(records_, total.extras));
     for (const CollisionEvent& c : total.collisions)
       result_.events.push_back({"collision", c.t_s, c.actor_id, to_string(c.type), c.ego_pose.x, c.ego_pose.y});
@@ -281,10 +324,19 @@ class ClosedLoopPass {
                      [](const RunEvent& a, const RunEvent& b) { return a.t < b.t; });
   }
 
+  // `background: replay`: every actor of reference frame k is placed where it was, and nothing
+  // else stays (sim/sumo/sumo_world.hpp). An actor that the reference had at k - 1 too but SUMO
+  // lacks is counted (replay_missing_actors): the replay is then not exact. (One that departs
+  // at k is not there yet before the step that inserts it, in either pass.)
   void replay_background(long k) {
     if (k >= static_cast<long>(reference_.frames.size())) return;
-    for (const Actor& a : reference_.frames[static_cast<std::size_t>(k)].actors)
-      if (a.kind == ActorKind::vehicle) world_.place_actor(a.id, a.pose);
+    const auto& frames = reference_.frames;
+    const std::vector<std::string> missing = world_.replay_background(frames[static_cast<std::size_t>(k)].actors);
+    for (const std::string& id : missing) {
+      const auto& before = frames[static_cast<std::size_t>(k - 1)].actors;
+      if (std::any_of(before.begin(), before.end(), [&](const Actor& a) { return a.id == id; }))
+        ++result_.counters["replay_missing_actors"];
+    }
   }
 
   void record(const Frame& frame) {
@@ -303,8 +355,11 @@ class ClosedLoopPass {
   ScenarioResult& result_;
   SumoWorld world_;
   Scorer scorer_;
+  const planner::Limits limits_;
   planner::Planner planner_;
   planner::Trajectory trajectory_;
+  PlannerRecord planner_record_;
+  long brake_run_ = 0;  // consecutive decisions so far that ended in braking
   std::vector<TickRecord> records_;
   EventLoop loop_;
   std::deque<Frame> history_;
@@ -328,7 +383,9 @@ ScenarioResult run_scenario(const Scenario& scenario, int seed, Policy& policy, 
     const ReferenceRun reference = run_reference(scenario, seed, options);
     if (options.keep_paths)
       for (const Frame& f : reference.frames) result.reference_path.emplace_back(f.ego.pose.x, f.ego.pose.y);
-    ClosedLoopPass pass(scenario, seed, policy, options, reference, result);
+    Scenario closed_loop = scenario;
+    if (options.background) closed_loop.background = *options.background;
+    ClosedLoopPass pass(closed_loop, seed, policy, options, reference, result);
     pass.run();
   } catch (const std::exception& e) {
     result.status = "failed";

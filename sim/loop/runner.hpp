@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,15 +23,9 @@
 
 namespace bevsim {
 
-// The ego's dynamic limits in the closed loop: fast enough for the bundled highway (27.8 m/s).
-inline planner::Limits default_limits() {
-  planner::Limits limits;
-  limits.v_max = 35.0;   // m/s
-  limits.a_max = 6.0;    // m/s^2, longitudinal and lateral together
-  limits.steer_max = 0.6;  // rad
-  limits.wheelbase = 2.7;  // m
-  return limits;
-}
+// The planner's limits for an ego of these dynamics: those of its vType, so that whatever SUMO
+// lets its own drivers do, the planner accepts (planner::Limits::from_vtype).
+planner::Limits limits_for(const VehicleDynamics& ego);
 
 struct RunOptions {
   double duration_s = 0.0;     // s; 0 = the scenario's own duration_s
@@ -38,7 +33,11 @@ struct RunOptions {
   std::size_t history_frames = 64;  // frames of history kept for the policy
   bool gui = false;            // show the closed-loop pass in sumo-gui (libtraci)
   bool keep_paths = false;     // fill ScenarioResult::ego_path / reference_path
-  planner::Limits limits = default_limits();  // dynamic limits of the ego's planner
+  // The ego planner's dynamic limits; empty: from the ego's vType (limits_for).
+  std::optional<planner::Limits> limits;
+  // Overrides every scenario's `background` (e.g. replay for `track` regressions); empty: the
+  // scenario's own.
+  std::optional<Background> background;
   // Called for every frame of the closed-loop pass (t = 0 included), e.g. to render it.
   std::function<void(const Frame&, const RoadMap&)> on_frame;
 };

@@ -71,7 +71,7 @@ const std::vector<MetricInfo>& all_metrics() {
       {"ADR", K::open_loop, A::mean, "m", "mean distance to the reference polyline"},
       {"FDR", K::open_loop, A::mean, "m", "final distance to the reference polyline"},
       {"progress", K::extra, A::mean, "m",
-       "arc length of the ego's projection on the reference route"},
+       "arc length along the ego's route (its lane centrelines) from where it started"},
       {"max_jerk", K::extra, A::mean, "m/s^3", "max norm of the executed ego jerk"},
       {"max_lat_accel", K::extra, A::mean, "m/s^2", "max executed ego lateral acceleration"},
       {"red_light", K::extra, A::mean, "count", "stop lines crossed on red"},
@@ -80,6 +80,18 @@ const std::vector<MetricInfo>& all_metrics() {
       {"near_miss", K::extra, A::mean, "count",
        "proximity episodes below the near-miss distance that never became a collision"},
       {"collisions", K::extra, A::mean, "count", "collision events (actor, contiguous overlap)"},
+      {"planner_ok_share", K::extra, A::mean, "1",
+       "share of decisions the planner met exactly (hard waypoints within the limits)"},
+      {"planner_soft_share", K::extra, A::mean, "1",
+       "share of decisions planned with soft waypoints (fallback 1)"},
+      {"planner_stretched_share", K::extra, A::mean, "1",
+       "share of decisions planned with stretched timing (fallback 2)"},
+      {"planner_infeasible_share", K::extra, A::mean, "1",
+       "share of decisions the planner could not meet: the ego brakes (fallback 3)"},
+      {"policy_failure_share", K::extra, A::mean, "1",
+       "share of decisions that failed (exception, NaN, invalid request): the ego brakes"},
+      {"brake_run_max", K::extra, A::mean, "s",
+       "longest run of consecutive decisions that ended in a braking fallback"},
   };
   return table;
 }
@@ -327,6 +339,21 @@ MetricValue any_event_metric(const std::vector<TickRecord>& records,
   return covers(records, horizon_s) ? MetricValue::of(0.0) : MetricValue::invalid();
 }
 
+// The planner_* / policy_failure_share / brake_run_max extras; shares are invalid without
+// decisions (log replay makes none).
+MetricValue planner_record_metric(const std::string& name, const PlannerRecord& r) {
+  if (name == "brake_run_max") return r.decisions > 0 ? MetricValue::of(r.longest_brake_s) : MetricValue::invalid();
+  if (r.decisions <= 0) return MetricValue::invalid();
+  const int count = name == "planner_ok_share"           ? r.ok
+                    : name == "planner_soft_share"       ? r.soft
+                    : name == "planner_stretched_share"  ? r.stretched
+                    : name == "planner_infeasible_share" ? r.infeasible
+                    : name == "policy_failure_share"     ? r.policy_failures
+                                                         : -1;
+  if (count < 0) throw Error("closed-loop metrics: no rule for the extra '" + name + "'");
+  return MetricValue::of(static_cast<double>(count) / r.decisions);
+}
+
 MetricValue finite_or_invalid(double v) {
   return std::isfinite(v) ? MetricValue::of(v) : MetricValue::invalid();
 }
@@ -404,6 +431,8 @@ MetricMap closed_loop_metrics(const std::vector<TickRecord>& records,
         v = MetricValue::of(extras.near_misses);
       else if (name == "collisions")
         v = MetricValue::of(extras.collisions);
+      else
+        v = planner_record_metric(name, extras.planner);
     }
     out[metric_key(name, std::nullopt)] = v;
   }

@@ -16,8 +16,12 @@
 //         than 2 m from the reference trajectory (a share in summaries)
 //   ORda  as OR, drivable-area variant (b): a footprint corner more than 0.3 m outside the
 //         union of drivable lanes and junctions
-//   extras, "@full" only: progress (m), max_jerk (m/s^3), max_lat_accel (m/s^2),
-//   red_light (count), min_ttc (s), near_miss (count), collisions (count of events)
+//   extras, "@full" only: progress (m along the ego's route), max_jerk (m/s^3),
+//   max_lat_accel (m/s^2), red_light (count), min_ttc (s), near_miss (count), collisions (count
+//   of events), and the planner's record over the decision ticks: planner_ok_share,
+//   planner_soft_share, planner_stretched_share, planner_infeasible_share, policy_failure_share
+//   (shares of decisions; invalid when the policy made none, as log replay does) and
+//   brake_run_max (s, the longest run of consecutive decisions that ended in a braking fallback)
 // Open loop (decision), per decision, from 0.1 s waypoints:
 //   ADE/FDE  mean / final L2 distance (m) to the logged future over the first t seconds
 //   ADR/FDR  mean / final distance (m) to the closest point of the reference polyline
@@ -168,6 +172,17 @@ struct TickRecord {
   bool offroad_b = false;  // drivable-area variant: a corner > 0.3 m outside lanes/junctions
 };
 
+// How the decisions of a closed-loop pass went through the planner (counted by the runner).
+struct PlannerRecord {
+  int decisions = 0;         // decision ticks
+  int ok = 0;                // planner statuses of valid decisions
+  int soft = 0;
+  int stretched = 0;
+  int infeasible = 0;        // the planner's braking fallback
+  int policy_failures = 0;   // invalid decisions (an exception, a NaN) and invalid requests
+  double longest_brake_s = 0.0;  // s, consecutive decisions ending in braking, times their spacing
+};
+
 // Whole-scenario extras, from the scorer. NaN / infinite values make their metric invalid.
 struct ClosedLoopExtras {
   double progress_m = std::numeric_limits<double>::quiet_NaN();  // arc length along the reference
@@ -179,6 +194,9 @@ struct ClosedLoopExtras {
   double min_ttc_s = std::numeric_limits<double>::infinity();
   int near_misses = 0;
   int collisions = 0;  // collision events (one per actor and contiguous overlap episode)
+  // The planner's record: decision ticks by outcome (they add up to `decisions`), and the
+  // longest run of consecutive decisions that ended in braking (infeasible or a failure), in s.
+  PlannerRecord planner;
 };
 
 // The scene covers horizon t when the last record is at least t after the first one.

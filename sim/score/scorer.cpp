@@ -386,6 +386,14 @@ TickScore Scorer::score(const Frame& frame) {
   out.reference_distance_m = proj.distance_m;
   out.offroad_reference = proj.distance_m > config_.offroad_reference_m;
   out.progress_m = proj.arc_length_m;
+  if (route_) {
+    const PolylineProjection on_route =
+        has_previous_ ? route_->project_near(centre, last_route_arc_m_, config_.reference_window_m)
+                      : route_->project(centre);
+    if (!has_previous_) first_route_arc_m_ = on_route.arc_length_m;
+    last_route_arc_m_ = on_route.arc_length_m;
+    out.progress_m = on_route.arc_length_m;
+  }
 
   // 3. Drivable area: off-road (b).
   out.drivable_excess_m = map_->drivable.footprint_excess_m(frame.ego);
@@ -418,12 +426,18 @@ TickScore Scorer::score(const Frame& frame) {
   return out;
 }
 
+void Scorer::set_route(Polyline route) {
+  if (has_previous_) throw Error("Scorer::set_route: called after the first score()");
+  route_.emplace(std::move(route));
+}
+
 ScenarioScore Scorer::finish() const {
   ScenarioScore out;
   out.collisions = collisions_;
   out.red_lights = red_lights_;
   ClosedLoopExtras& x = out.extras;
-  if (has_previous_) x.progress_m = last_arc_m_ - first_arc_m_;
+  if (has_previous_)
+    x.progress_m = route_ ? last_route_arc_m_ - first_route_arc_m_ : last_arc_m_ - first_arc_m_;
   const ComfortStats comfort = comfort_stats(sample_t_s_, sample_positions_);
   if (comfort.max_jerk.valid) x.max_jerk_mps3 = comfort.max_jerk.value;
   if (comfort.max_lat_accel.valid) x.max_lat_accel_mps2 = comfort.max_lat_accel.value;

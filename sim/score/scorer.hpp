@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -190,7 +191,7 @@ struct TickScore {
   bool offroad_reference = false;     // variant (a)
   double drivable_excess_m = 0.0;     // worst corner outside the drivable area (+inf: far out)
   bool offroad_drivable = false;      // variant (b)
-  double progress_m = 0.0;            // arc length of the ego's projection on the reference
+  double progress_m = 0.0;            // arc length of the ego's projection on the route
   bool red_light_violation = false;   // crossed a red stop line since the previous tick
 };
 
@@ -215,7 +216,8 @@ struct ScenarioScore {
   std::vector<CollisionEvent> collisions;  // in time order
   std::vector<RedLightEvent> red_lights;   // in time order
   // progress_m = arc length of the last projection minus that of the first one (m along the
-  // reference); comfort from the executed ego centres; TTC; near misses; counts.
+  // route, or the reference when no route was set); comfort from the executed ego centres; TTC;
+  // near misses; counts.
   ClosedLoopExtras extras;
 };
 
@@ -232,6 +234,12 @@ class Scorer {
   // goes back in time or holds a non-finite pose.
   TickScore score(const Frame& frame);
 
+  // Measures progress along `route` (the ego's route, e.g. its lane centrelines; world frame)
+  // instead of along the reference, so that driving on past where the reference stopped counts
+  // and leaving the route does not. Call before the first score(). Throws bevsim::Error for an
+  // empty or non-finite route.
+  void set_route(Polyline route);
+
   // Events and extras so far (callable at any time; a scenario ends with this call).
   ScenarioScore finish() const;
 
@@ -246,6 +254,7 @@ class Scorer {
 
   std::shared_ptr<const ScoringMap> map_;
   ReferenceLine reference_;
+  std::optional<ReferenceLine> route_;  // progress is measured along it when set
   ScoreConfig config_;
   ActorContacts contacts_;
 
@@ -257,7 +266,9 @@ class Scorer {
   int closed_near_misses_ = 0;
   double min_ttc_s_ = std::numeric_limits<double>::infinity();
   double first_arc_m_ = 0.0;  // arc length of the ego's projection at the first tick
-  double last_arc_m_ = 0.0;   // ... and at the latest tick
+  double last_arc_m_ = 0.0;   // ... and at the latest tick (on the reference)
+  double first_route_arc_m_ = 0.0;  // the same on the route, when set
+  double last_route_arc_m_ = 0.0;
   bool has_previous_ = false;
   double previous_t_s_ = 0.0;
   Vec2 previous_centre_{0.0, 0.0};

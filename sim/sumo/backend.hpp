@@ -20,6 +20,11 @@
 
 namespace bevsim::detail::BEVSIM_SUMO_BACKEND {
 
+// s, how long SUMO's lane changes take (`--lanechange.duration`): SUMO changes lanes in one
+// tick by default, a 3 m sideways jump that no planner can follow and that a model learns as a
+// teleport. See docs/DESIGN.md for the choice against the sublane model.
+inline constexpr double kLaneChangeDurationS = 4.0;
+
 inline Polyline to_polyline(const libsumo::TraCIPositionVector& shape) {
   Polyline out;
   out.reserve(shape.value.size());
@@ -138,6 +143,15 @@ class Backend final : public SumoBackend {
       args.push_back("--start");
       args.push_back("--quit-on-end");
     }
+    // Lane changes take time (docs/DESIGN.md, "SUMO settings that bevsim owns"), unless the
+    // scenario picks its own lane-change model.
+    const auto has_arg = [&](const char* name) {
+      return std::find(scenario.sumo_args.begin(), scenario.sumo_args.end(), name) != scenario.sumo_args.end();
+    };
+    if (!has_arg("--lanechange.duration") && !has_arg("--lateral-resolution")) {
+      args.push_back("--lanechange.duration");
+      args.push_back(fmt(kLaneChangeDurationS));
+    }
     args.insert(args.end(), scenario.sumo_args.begin(), scenario.sumo_args.end());
     call("Simulation::start", [&] { sumo_api::Simulation::start(args); });
     call("reading the road map", [&] { read_road_map(); });
@@ -158,6 +172,7 @@ class Backend final : public SumoBackend {
   long ticks() const override { return ticks_; }
   bool ego_present() const override { return ego_present_; }
   std::vector<std::string> ego_route() const override { return ego_route_; }
+  VehicleDynamics ego_dynamics() const override { return ego_dynamics_; }
 
   Frame frame() const override {
     Frame f;
@@ -194,24 +209,36 @@ class Backend final : public SumoBackend {
     place(scenario_.ego.id, centre, length);
   }
 
-  void place_actor(const std::string& id, const Pose& centre) override {
-    call("Vehicle::moveToXY(" + id + ")", [&] {
-      if (!known_vehicle(id)) return;
-      if (!replayed_.count(id)) {
-        sumo_api::Vehicle::setSpeedMode(id, 0);
-        sumo_api::Vehicle::setLaneChangeMode(id, 0);
-        replayed_.insert(id);
+  std::vector<std::string> replay_background(const std::vector<Actor>& actors) override {
+    std::vector<std::string> missing;
+    call("replaying the background", [&] {
+      const std::vector<std::string> vehicles = sumo_api::Vehicle::getIDList();
+      const std::vector<std::string> persons = sumo_api::Person::getIDList();
+      const std::set<std::string> in_vehicles(vehicles.begin(), vehicles.end());
+      const std::set<std::string> in_persons(persons.begin(), persons.end());
+      std::set<std::string> wanted;
+      for (const Actor& a : actors) {
+        if (a.id == scenario_.ego.id) continue;
+        wanted.insert(a.id);
+        if (in_vehicles.count(a.id)) {
+          if (replayed_.insert(a.id).second) {
+            sumo_api::Vehicle::setSpeedMode(a.id, 0);
+            sumo_api::Vehicle::setLaneChangeMode(a.id, 0);
+          }
+          place(a.id, a.pose, vehicle_geometry(a.id).first);
+        } else if (in_persons.count(a.id)) {
+          const Vec2 front = sumo_front_from_pose(a.pose, sumo_api::Person::getLength(a.id));
+          sumo_api::Person::moveToXY(a.id, "", front.x(), front.y(), sumo_angle_from_yaw(a.pose.yaw), 2);
+        } else {
+          missing.push_back(a.id);
+        }
       }
-      const double length = vehicle_geometry(id).first;
-      const Vec2 front = sumo_front_from_pose(centre, length);
-      sumo_api::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), sumo_angle_from_yaw(centre.yaw), 2);
+      for (const std::string& id : vehicles)
+        if (id != scenario_.ego.id && !wanted.count(id)) sumo_api::Vehicle::remove(id);
+      for (const std::string& id : persons)
+        if (!wanted.count(id)) sumo_api::Person::remove(id);
     });
-  }
-
-  void remove_actor(const std::string& id) override {
-    call("Vehicle::remove(" + id + ")", [&] {
-      if (known_vehicle(id)) sumo_api::Vehicle::remove(id);
-    });
+    return missing;
   }
 
  private:
@@ -237,11 +264,6 @@ class Backend final : public SumoBackend {
     std::string out;
     for (const auto& s : items) out += (out.empty() ? "" : ",") + s;
     return out;
-  }
-
-  bool known_vehicle(const std::string& id) const {
-    const auto ids = sumo_api::Vehicle::getIDList();
-    return std::find(ids.begin(), ids.end(), id) != ids.end();
   }
 
   // Length and width never change for a vehicle, so they are read once.
@@ -302,9 +324,33 @@ class Backend final : public SumoBackend {
 
   void place(const std::string& id, const Pose& centre, double length) {
     call("Vehicle::moveToXY(" + id + ")", [&] {
+      reinsert_on_internal_lane(id);
       const Vec2 front = sumo_front_from_pose(centre, length);
       sumo_api::Vehicle::moveToXY(id, "", -1, front.x(), front.y(), sumo_angle_from_yaw(centre.yaw), 2);
     });
+  }
+
+  // Works around an abort of SUMO 1.15 (Debian's build has assertions on). A moveToXY that maps a
+  // vehicle onto the junction-internal lane it is already on only sets its position
+  // (MSVehicle::Influencer::postProcessRemoteControl, keep-lane branch), so the lanes its back
+  // still covers (its "further lanes") go stale. On internal lanes shorter than the car, common
+  // in OpenStreetMap imports, the next step then fails `MSVehicle::getBackPositionOnLane:
+  // Assertion 'false'` and takes the process down. Re-inserting the vehicle where it is makes
+  // SUMO recompute them. A same-lane moveTo is not enough (libsumo short-cuts it), so it goes
+  // through the next lane of its route and back. See docs/research/sumo-sec_assert.md.
+  void reinsert_on_internal_lane(const std::string& id) {
+    const std::string lane = sumo_api::Vehicle::getLaneID(id);
+    if (lane.empty() || lane[0] != ':') return;
+    const double pos = sumo_api::Vehicle::getLanePosition(id);
+    const std::vector<std::string> route = sumo_api::Vehicle::getRoute(id);
+    const auto from = route.begin() + std::clamp<std::ptrdiff_t>(sumo_api::Vehicle::getRouteIndex(id), 0,
+                                                                 static_cast<std::ptrdiff_t>(route.size()));
+    for (const libsumo::TraCIConnection& link : sumo_api::Lane::getLinks(lane)) {
+      if (std::find(from, route.end(), sumo_api::Lane::getEdgeID(link.approachedLane)) == route.end()) continue;
+      sumo_api::Vehicle::moveTo(id, link.approachedLane, 0.0);
+      sumo_api::Vehicle::moveTo(id, lane, pos);
+      return;
+    }
   }
 
   void read_road_map() { read_road_map_from_sumo(map_, controlled_); }
@@ -341,6 +387,11 @@ class Backend final : public SumoBackend {
       refresh_ego_presence();
     }
     ego_route_ = sumo_api::Vehicle::getRoute(scenario_.ego.id);
+    const std::string& ego = scenario_.ego.id;
+    ego_dynamics_ = {sumo_api::Vehicle::getAccel(ego), sumo_api::Vehicle::getDecel(ego),
+                     sumo_api::Vehicle::getEmergencyDecel(ego), sumo_api::Vehicle::getLength(ego),
+                     sumo_api::Vehicle::getMaxSpeed(ego),
+                     sumo_api::VehicleType::getImperfection(sumo_api::Vehicle::getTypeID(ego))};
     if (options_.ego_mode == EgoMode::external) {
       sumo_api::Vehicle::setSpeedMode(scenario_.ego.id, 0);
       sumo_api::Vehicle::setLaneChangeMode(scenario_.ego.id, 0);
@@ -353,6 +404,7 @@ class Backend final : public SumoBackend {
   RoadMap map_;
   std::vector<ControlledLane> controlled_;
   std::vector<std::string> ego_route_;
+  VehicleDynamics ego_dynamics_;
   std::set<std::string> replayed_;
   mutable std::map<std::string, std::pair<double, double>> geometry_;
   mutable std::map<std::string, ActorKind> kinds_;

@@ -23,9 +23,9 @@ class SumoBackend {
   virtual long ticks() const = 0;
   virtual bool ego_present() const = 0;
   virtual std::vector<std::string> ego_route() const = 0;
+  virtual VehicleDynamics ego_dynamics() const = 0;
   virtual void place_ego(const Pose& centre) = 0;
-  virtual void place_actor(const std::string& id, const Pose& centre) = 0;
-  virtual void remove_actor(const std::string& id) = 0;
+  virtual std::vector<std::string> replay_background(const std::vector<Actor>& actors) = 0;
 };
 
 }  // namespace bevsim::detail

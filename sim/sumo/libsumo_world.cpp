@@ -95,9 +95,9 @@ double SumoWorld::time() const { return impl_->backend->time(); }
 long SumoWorld::ticks() const { return impl_->backend->ticks(); }
 bool SumoWorld::ego_present() const { return impl_->backend->ego_present(); }
 std::vector<std::string> SumoWorld::ego_route() const { return impl_->backend->ego_route(); }
+VehicleDynamics SumoWorld::ego_dynamics() const { return impl_->backend->ego_dynamics(); }
 void SumoWorld::place_ego(const Pose& centre) { impl_->backend->place_ego(centre); }
-void SumoWorld::place_actor(const std::string& id, const Pose& centre) { impl_->backend->place_actor(id, centre); }
-void SumoWorld::remove_actor(const std::string& id) { impl_->backend->remove_actor(id); }
+std::vector<std::string> SumoWorld::replay_background(const std::vector<Actor>& actors) { return impl_->backend->replay_background(actors); }
 const Scenario& SumoWorld::scenario() const { return impl_->scenario; }
 int SumoWorld::seed() const { return impl_->seed; }
 

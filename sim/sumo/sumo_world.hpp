@@ -64,15 +64,21 @@ class SumoWorld {
   bool ego_present() const;
   // The edges of the ego's route, in order (for route-following policies).
   std::vector<std::string> ego_route() const;
+  // The ego's vType dynamics (accel, decel, emergencyDecel, length, maxSpeed), read when it
+  // entered the network.
+  VehicleDynamics ego_dynamics() const;
 
   // External mode: places the ego (centre pose) for the next step; SUMO derives its speed from
   // the displacement, so followers react to it.
   void place_ego(const Pose& centre);
-  // Replay background: places another vehicle (centre pose) for the next step, with
-  // car-following off. Vehicles not yet in SUMO are ignored.
-  void place_actor(const std::string& id, const Pose& centre);
-  // Replay background: removes vehicles SUMO would insert or keep that the reference lacks.
-  void remove_actor(const std::string& id);
+  // Replay background: every vehicle and person of `actors` (a reference frame, the ego left
+  // out) that is in SUMO is placed at its pose for the next step, with car-following, lane
+  // changing and walking models off; every background vehicle or person in SUMO that `actors`
+  // lacks is removed, so that nothing but the ego stays reactive. Actors of `actors` that SUMO
+  // has not inserted (yet) cannot be placed and are left out; their ids are returned (SUMO
+  // inserts an actor during the step after which the reference first shows it, so a departing
+  // actor is always among them once).
+  std::vector<std::string> replay_background(const std::vector<Actor>& actors);
 
   const Scenario& scenario() const;
   int seed() const;

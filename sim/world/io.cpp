@@ -18,7 +18,13 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   std::error_code ec;
-  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+  if (target.has_parent_path()) {
+    fs::create_directories(target.parent_path(), ec);
+    if (ec)
+      throw Error(path + ": cannot create its folder " + target.parent_path().string() + ": " +
+                  ec.message());
+  }
+  if (fs::is_directory(target, ec)) throw Error(path + ": cannot write: it is a folder");
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
@@ -40,11 +46,83 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
 }
 
 std::string read_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open: " + std::strerror(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) throw Error(path + ": cannot read: " + std::strerror(errno));
   return ss.str();
+}
+
+std::string file_name_problem(const std::string& name) {
+  constexpr std::size_t kMaxLength = 128;
+  if (name.empty()) return "must not be empty";
+  if (name.size() > kMaxLength)
+    return "is longer than " + std::to_string(kMaxLength) + " characters";
+  if (name[0] == '.') return "must not start with `.`";
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.' || c == '+';
+    if (!ok) {
+      const std::string shown = c == '/'                  ? "`/`"
+                                : (c >= 0x20 && c < 0x7f) ? "`" + std::string(1, c) + "`"
+                                                          : "a control or non-ASCII byte";
+      return "holds " + shown + " (file names allow A-Z a-z 0-9 _ - . +)";
+    }
+  }
+  return "";
+}
+
+std::string path_inside(const std::string& dir, const std::string& relative) {
+  namespace fs = std::filesystem;
+  const fs::path rel(relative);
+  bool escapes = rel.empty() || rel.is_absolute() || rel.has_root_name();
+  for (const fs::path& part : rel)
+    if (part == "..") escapes = true;
+  if (escapes) throw Error(dir + ": the output path `" + relative + "` would leave this folder");
+  return (fs::path(dir) / rel).string();
+}
+
+namespace {
+
+// Creates and removes a file in `dir`: the only reliable test that files can be written there
+// (access(2) says yes to root on a read-only mount, and no to nothing else it should).
+void probe_writable(const std::string& dir, const std::string& what) {
+  std::string probe = (std::filesystem::path(dir) / ".bevsim-write-test.XXXXXX").string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0)
+    throw Error(what + ": " + dir + ": cannot write in this folder: " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+}  // namespace
+
+void prepare_output_dir(const std::string& dir, const std::string& what) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) throw Error(what + ": the output folder is empty");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw Error(what + ": " + dir + ": exists and is not a folder");
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(what + ": " + dir + ": cannot create the folder: " + ec.message());
+  probe_writable(dir, what);
+}
+
+void prepare_output_file(const std::string& path, const std::string& what) {
+  namespace fs = std::filesystem;
+  if (path.empty()) throw Error(what + ": the output file name is empty");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw Error(what + ": " + path + ": is a folder, not a file");
+  const fs::path parent = fs::path(path).parent_path();
+  const std::string folder = parent.empty() ? "." : parent.string();
+  if (fs::exists(folder, ec) && !fs::is_directory(folder, ec))
+    throw Error(what + ": " + path + ": " + folder + " is not a folder");
+  fs::create_directories(folder, ec);
+  if (ec) throw Error(what + ": " + path + ": cannot create its folder: " + ec.message());
+  probe_writable(folder, what + ": " + path);
 }
 
 std::string fnv1a_hex(const std::string& bytes) {

@@ -10,8 +10,29 @@ namespace bevsim {
 // Creates missing parent folders. Throws bevsim::Error naming the path on failure.
 void write_file_atomic(const std::string& path, const std::string& contents);
 
-// Reads a whole file. Throws bevsim::Error naming the path when it cannot be read.
+// Reads a whole file. Throws bevsim::Error naming the path when it is missing, a folder, or
+// cannot be read.
 std::string read_file(const std::string& path);
+
+// ---- output paths built from input -----------------------------------------------------------
+
+// Why `name` cannot be one component of a file name that bevsim writes (a scenario name becomes
+// trajectories/<name>-s<seed>.json), or "" when it can: 1 to 128 characters of A-Z a-z 0-9 and
+// `_ - . +`, not starting with `.` (so no `..`, no `/`, no hidden file).
+std::string file_name_problem(const std::string& name);
+
+// `dir`/`relative`, after checking that the result stays inside `dir`: `relative` must not be
+// absolute and no component may be `..`. Throws bevsim::Error naming both otherwise. Every output
+// path that comes from input (a scenario name, a seed) goes through this.
+std::string path_inside(const std::string& dir, const std::string& relative);
+
+// Makes the output folder `dir` (and its parents) and checks, by creating and removing a probe
+// file, that files can be written in it, before any work is done. Throws bevsim::Error
+// "<what>: <dir>: why" (`what` is the flag, e.g. "--out"): not a folder, read-only, no space.
+void prepare_output_dir(const std::string& dir, const std::string& what);
+
+// The same for an output file: `path` must not be a folder, and its folder must be writable.
+void prepare_output_file(const std::string& path, const std::string& what);
 
 // FNV-1a 64-bit hash of bytes, as 16 lowercase hex digits. Used for content hashes of networks
 // and determinism checks (not for security).

@@ -4,6 +4,12 @@
 
 namespace bevsim {
 
+Decision ReferencePolicy::decide(const PolicyInput& /*input*/) {
+  Decision d;
+  d.error = name() + " follows the reference pass and needs it (decide_on_reference)";
+  return d;
+}
+
 void check_decision(Decision& decision) {
   if (!decision.valid) return;
   if (decision.waypoints_ego.size() != static_cast<std::size_t>(kDecisionSteps)) {

@@ -24,13 +24,12 @@ struct Decision {
   std::string error;  // why it is invalid
 };
 
-// Everything a policy may read at decision time. Nothing here holds the future, except the
-// reference log, which only the log-replay policy (`expert`) reads.
+// Everything a policy may read at decision time. Nothing here holds the future: the reference
+// pass reaches only a ReferencePolicy, through decide_on_reference().
 struct PolicyInput {
   const std::deque<Frame>* history = nullptr;  // oldest first; back() is now
   const RoadMap* map = nullptr;
   const std::vector<std::string>* ego_route = nullptr;  // edge ids of the ego's route
-  const std::vector<Frame>* reference = nullptr;        // the reference pass, frame k at tick k
   long tick = 0;                                        // ticks since t = 0
   double dt = 0.1;                                      // s per tick
 };
@@ -46,6 +45,17 @@ class Policy {
   // True for log replay: the runner places the ego exactly at the reference poses instead of
   // following a planned trajectory, so that replay gives zero error by construction.
   virtual bool replays_reference() const { return false; }
+};
+
+// A policy that follows the reference pass (SUMO's own drive of the ego): log replay (`expert`)
+// and tracking (`track`). These alone see the logged future; the runner hands it to them, and
+// their decide() without it is an invalid decision.
+class ReferencePolicy : public Policy {
+ public:
+  Decision decide(const PolicyInput& input) final;
+  // `reference`: the reference pass, frame k at tick k (input.tick indexes it).
+  virtual Decision decide_on_reference(const PolicyInput& input,
+                                       const std::vector<Frame>& reference) = 0;
 };
 
 // Checks a decision that crosses the module boundary: 40 finite waypoints. On failure marks it

@@ -1,8 +1,12 @@
 #include "sim/world/results.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
 
 #include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
 
 namespace bevsim {
 
@@ -42,34 +46,168 @@ nlohmann::json to_json(const ScenarioResult& r, bool with_paths) {
   return j;
 }
 
-ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
-  ScenarioResult r;
-  try {
-    r.name = j.at("name").get<std::string>();
-    r.seed = j.at("seed").get<int>();
-    r.policy = j.value("policy", "");
-    r.status = j.value("status", "ok");
-    r.error = j.value("error", "");
-    r.ticks = j.value("ticks", 0L);
-    r.ego_distance_m = j.value("ego_distance_m", 0.0);
-    r.frames_hash = j.value("frames_hash", "");
-    if (j.contains("metrics"))
-      for (const auto& [k, v] : j.at("metrics").items())
-        if (v.is_number()) r.metrics[k] = v.get<double>();
-    if (j.contains("counters"))
-      for (const auto& [k, v] : j.at("counters").items())
-        if (v.is_number()) r.counters[k] = v.get<double>();
-    if (j.contains("events"))
-      for (const auto& e : j.at("events"))
-        r.events.push_back({e.value("type", ""), e.value("t", 0.0), e.value("actor", ""), e.value("detail", ""),
-                            e.value("x", 0.0), e.value("y", 0.0)});
-    if (j.contains("ego_path")) r.ego_path = j.at("ego_path").get<std::vector<std::pair<double, double>>>();
-    if (j.contains("reference_path"))
-      r.reference_path = j.at("reference_path").get<std::vector<std::pair<double, double>>>();
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(std::string("scenario entry: ") + e.what());
+namespace {
+
+using nlohmann::json;
+
+std::string type_of(const json& v) {
+  if (v.is_null()) return "null";
+  if (v.is_boolean()) return "true/false";
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string (" + v.dump() + ")";
+  if (v.is_array()) return "a list";
+  return "an object";
+}
+
+[[noreturn]] void bad_field(const std::string& field, const std::string& expected,
+                            const json& got) {
+  throw Error(field + ": expected " + expected + ", got " + type_of(got));
+}
+
+std::string string_field(const json& j, const char* key, const std::string& fallback,
+                         bool required = false) {
+  if (!j.contains(key)) {
+    if (required) throw Error(std::string(key) + ": missing");
+    return fallback;
   }
+  if (!j.at(key).is_string()) bad_field(key, "a string", j.at(key));
+  return j.at(key).get<std::string>();
+}
+
+double number_field(const json& j, const char* key, double fallback) {
+  if (!j.contains(key) || j.at(key).is_null()) return fallback;
+  if (!j.at(key).is_number()) bad_field(key, "a number", j.at(key));
+  return j.at(key).get<double>();
+}
+
+// A map of name -> number (metrics, counters). Null values are left out (not valid).
+std::map<std::string, double> number_map(const json& j, const char* key) {
+  std::map<std::string, double> out;
+  if (!j.contains(key) || j.at(key).is_null()) return out;
+  if (!j.at(key).is_object()) bad_field(key, "an object of name -> number", j.at(key));
+  for (const auto& [k, v] : j.at(key).items()) {
+    if (v.is_null()) continue;
+    if (!v.is_number()) bad_field(std::string(key) + "." + k, "a number", v);
+    out[k] = v.get<double>();
+  }
+  return out;
+}
+
+std::vector<std::pair<double, double>> path_field(const json& j, const char* key) {
+  std::vector<std::pair<double, double>> out;
+  if (!j.contains(key)) return out;
+  const json& a = j.at(key);
+  if (!a.is_array()) bad_field(key, "a list of [x, y]", a);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const json& p = a[i];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      bad_field(std::string(key) + "[" + std::to_string(i) + "]", "[x, y] numbers", p);
+    out.emplace_back(p[0].get<double>(), p[1].get<double>());
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<RunEvent> events_from_json(const nlohmann::json& events) {
+  if (!events.is_array()) bad_field("events", "a list", events);
+  std::vector<RunEvent> out;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const json& e = events[i];
+    const std::string where = "events[" + std::to_string(i) + "]";
+    if (!e.is_object()) bad_field(where, "an object", e);
+    try {
+      out.push_back({string_field(e, "type", ""), number_field(e, "t", 0.0),
+                     string_field(e, "actor", ""), string_field(e, "detail", ""),
+                     number_field(e, "x", 0.0), number_field(e, "y", 0.0)});
+    } catch (const Error& err) {
+      throw Error(where + "." + err.what());
+    }
+  }
+  return out;
+}
+
+ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
+  if (!j.is_object()) bad_field("(entry)", "an object", j);
+  ScenarioResult r;
+  r.name = string_field(j, "name", "", /*required=*/true);
+  if (!j.contains("seed")) throw Error("seed: missing");
+  const json& seed = j.at("seed");
+  if (!seed.is_number_integer() || seed.get<std::int64_t>() < std::numeric_limits<int>::min() ||
+      seed.get<std::int64_t>() > std::numeric_limits<int>::max())
+    bad_field("seed", "an integer", seed);
+  r.seed = seed.get<int>();
+  r.policy = string_field(j, "policy", "");
+  r.status = string_field(j, "status", "ok");
+  if (r.status != "ok" && r.status != "failed")
+    throw Error("status: must be \"ok\" or \"failed\", not \"" + r.status + "\"");
+  r.error = string_field(j, "error", "");
+  if (j.contains("ticks")) {
+    if (!j.at("ticks").is_number_integer()) bad_field("ticks", "an integer", j.at("ticks"));
+    r.ticks = j.at("ticks").get<long>();
+  }
+  r.ego_distance_m = number_field(j, "ego_distance_m", 0.0);
+  r.frames_hash = string_field(j, "frames_hash", "");
+  r.metrics = number_map(j, "metrics");
+  r.counters = number_map(j, "counters");
+  if (j.contains("events")) r.events = events_from_json(j.at("events"));
+  r.ego_path = path_field(j, "ego_path");
+  r.reference_path = path_field(j, "reference_path");
   return r;
+}
+
+ResultsDocument results_from_json(const nlohmann::json& doc, const std::string& where) {
+  if (!doc.is_object())
+    throw Error(where + ": not a bevsim results document (expected a JSON object)");
+  ResultsDocument out;
+  try {
+    out.format = string_field(doc, "format", "");
+    out.suite = string_field(doc, "suite", "");
+    out.policy = string_field(doc, "policy", "");
+  } catch (const Error& e) {
+    throw Error(where + ": " + e.what());
+  }
+  if (!out.format.empty() && out.format != kResultsFormat)
+    throw Error(where + ": format: \"" + out.format + "\" is not \"" + kResultsFormat + "\"");
+  if (!doc.contains("scenarios") || !doc.at("scenarios").is_array())
+    throw Error(where + ": scenarios: missing or not a list; not a bevsim results document");
+  const json& scenarios = doc.at("scenarios");
+  std::map<std::pair<std::string, int>, std::size_t> index_of;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const std::string entry = where + ": scenarios[" + std::to_string(i) + "]";
+    try {
+      out.scenarios.push_back(scenario_result_from_json(scenarios[i]));
+    } catch (const Error& e) {
+      const json& s = scenarios[i];
+      const bool named = s.is_object() && s.contains("name") && s.at("name").is_string();
+      throw Error(entry + ": " + e.what() +
+                  (named ? " (scenario " + s.at("name").get<std::string>() + ")" : ""));
+    }
+    const ScenarioResult& r = out.scenarios.back();
+    const auto [it, added] = index_of.emplace(std::make_pair(r.name, r.seed), i);
+    if (!added)
+      throw Error(entry + ": scenario " + r.name + " seed " + std::to_string(r.seed) +
+                  " appears twice (also scenarios[" + std::to_string(it->second) + "])");
+  }
+  return out;
+}
+
+nlohmann::json read_json_file(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw Error(path + ": " + what + " not found");
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(path + ": " + what + " is a folder, not a JSON file");
+  const std::string text = read_file(path);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 2: ..."; the
+    // library's tag tells a user nothing.
+    std::string why = e.what();
+    if (why.rfind("[json.exception.", 0) == 0 && why.find("] ") != std::string::npos)
+      why = why.substr(why.find("] ") + 2);
+    throw Error(path + ": " + what + " is not valid JSON: " + why);
+  }
 }
 
 }  // namespace bevsim

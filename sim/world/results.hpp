@@ -36,8 +36,34 @@ struct ScenarioResult {
   std::vector<std::pair<double, double>> ego_path, reference_path;
 };
 
+// The `format` of results.json.
+inline constexpr const char* kResultsFormat = "bevsim-results-1";
+
 nlohmann::json to_json(const ScenarioResult& r, bool with_paths = false);
+// Reads one entry of results.json `scenarios`, checking every field's type: `name` a string,
+// `seed` an integer, each metric and counter a number (null, which is how JSON writes a
+// non-finite value, means not valid and is left out; a string or anything else is an error).
+// Throws bevsim::Error "<field>: why"; the caller adds the file and the entry.
 ScenarioResult scenario_result_from_json(const nlohmann::json& j);
+
+// A results.json `events` list (also in trajectory files), each field's type checked. Throws
+// bevsim::Error "events[i].<field>: why".
+std::vector<RunEvent> events_from_json(const nlohmann::json& events);
+
+// A results.json document, checked.
+struct ResultsDocument {
+  std::string format;  // "" when the document has none
+  std::string suite, policy;
+  std::vector<ScenarioResult> scenarios;  // in file order
+};
+// Reads a results document. Throws bevsim::Error "<where>: <field>: why" naming the entry
+// ("scenarios[2] (grid3 seed 1): metrics.L2@full: expected a number, got string"): not an object,
+// another format, no `scenarios` list, a bad entry, or the same (name, seed) twice.
+ResultsDocument results_from_json(const nlohmann::json& doc, const std::string& where);
+
+// Reads and parses a JSON file. Throws bevsim::Error naming the path and `what` it should be
+// ("baseline", "results file"): missing, a folder, unreadable, or not JSON.
+nlohmann::json read_json_file(const std::string& path, const std::string& what);
 
 // Rounds to 1e-9 so that printed values do not carry floating-point noise from the last bits.
 double round_metric(double v);

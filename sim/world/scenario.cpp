@@ -3,14 +3,18 @@
 #include "sim/world/scenario.hpp"
 
 #include <glob.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "sim/world/error.hpp"
+#include "sim/world/io.hpp"
+#include "sim/world/yaml_file.hpp"
 
 namespace bevsim {
 namespace fs = std::filesystem;
@@ -19,83 +23,145 @@ const char* to_string(Background b) { return b == Background::replay ? "replay" 
 
 namespace {
 
-// A YAML mapping being read, with the file name for messages.
-class Reader {
- public:
-  Reader(std::string file, YAML::Node node) : file_(std::move(file)), node_(std::move(node)) {}
+// Walks every mapping of a document: yaml-cpp keeps one of two equal keys without a word, and
+// would fail later with "bad conversion" (and no file) on a key that is a list or a mapping.
+void check_keys(const std::string& path, const YAML::Node& node, const std::string& where) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      check_keys(path, node[i], where + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> line_of;
+  for (const auto& kv : node) {
+    if (!kv.first.IsScalar())
+      throw Error(path + ":" + std::to_string(yaml_line(kv.first)) + ": " +
+                  (where.empty() ? "(key)" : where) +
+                  ": a key must be a plain name, not a list or mapping");
+    const std::string key = kv.first.Scalar();
+    const std::string field = where.empty() ? key : where + "." + key;
+    const auto [it, added] = line_of.emplace(key, yaml_line(kv.first));
+    if (!added)
+      throw Error(path + ":" + std::to_string(yaml_line(kv.first)) + ": " + field +
+                  ": duplicate key (first given at line " + std::to_string(it->second) + ")");
+    check_keys(path, kv.second, field);
+  }
+}
 
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& why) const {
-    const int line = at.IsDefined() && at.Mark().line >= 0 ? at.Mark().line + 1 : 1;
-    throw Error(file_ + ":" + std::to_string(line) + ": " + field + ": " + why);
-  }
-  [[noreturn]] void fail(const std::string& field, const std::string& why) const { fail(node_, field, why); }
+}  // namespace
 
-  void require_map(const std::string& what) const {
-    if (!node_.IsMap()) fail(what, "expected a mapping of fields");
-  }
-  // Rejects keys that are not in `known`, so that a typo never passes silently.
-  void only_keys(const std::set<std::string>& known, const std::string& prefix = "") const {
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      if (!known.count(key)) fail(kv.first, prefix + key, "unknown field");
-    }
-  }
-  bool has(const std::string& key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
-  YAML::Node at(const std::string& key) const { return node_[key]; }
+int yaml_line(const YAML::Node& node) {
+  return node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 1;
+}
 
-  template <class T>
-  T get(const std::string& key, const std::string& field, const T& fallback) const {
-    if (!has(key)) return fallback;
-    const YAML::Node n = node_[key];
-    if (!n.IsScalar()) fail(n, field, "expected a single value");
-    try {
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(n, field, "cannot read '" + n.Scalar() + "' as " + type_name<T>());
-    }
-  }
-  std::vector<std::string> strings(const std::string& key, const std::string& field) const {
-    if (!has(key)) return {};
-    const YAML::Node n = node_[key];
-    if (n.IsScalar()) return {n.as<std::string>()};
-    if (!n.IsSequence()) fail(n, field, "expected a list of strings");
-    std::vector<std::string> out;
-    for (const auto& item : n) {
-      if (!item.IsScalar()) fail(item, field, "expected a list of strings");
-      out.push_back(item.as<std::string>());
-    }
-    return out;
-  }
-  const std::string& file() const { return file_; }
-  const YAML::Node& node() const { return node_; }
-
- private:
-  template <class T>
-  static const char* type_name() {
-    if constexpr (std::is_same_v<T, int>) return "an integer";
-    if constexpr (std::is_floating_point_v<T>) return "a number";
-    return "a string";
-  }
-  std::string file_;
-  YAML::Node node_;
-};
-
-YAML::Node parse_yaml(const std::string& path) {
-  if (!fs::exists(path)) throw Error(path + ": no such file");
+YAML::Node load_yaml_file(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error(path + ": no such file");
+  if (fs::is_directory(path, ec)) throw Error(path + ": is a folder, not a YAML file");
+  YAML::Node root;
   try {
-    YAML::Node root = YAML::LoadFile(path);
-    if (!root.IsDefined() || root.IsNull()) throw Error(path + ":1: (file): empty document");
-    return root;
+    root = YAML::LoadFile(path);
   } catch (const YAML::ParserException& e) {
     throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": (syntax): " + e.msg);
   } catch (const YAML::BadFile&) {
     throw Error(path + ": cannot read file");
   }
+  if (!root.IsDefined() || root.IsNull()) throw Error(path + ":1: (file): empty document");
+  check_keys(path, root, "");
+  return root;
 }
+
+void YamlReader::fail(const YAML::Node& at, const std::string& field,
+                      const std::string& why) const {
+  throw Error(file_ + ":" + std::to_string(yaml_line(at.IsDefined() ? at : node_)) + ": " + field +
+              ": " + why);
+}
+void YamlReader::fail(const std::string& field, const std::string& why) const {
+  fail(node_, field, why);
+}
+
+void YamlReader::require_map(const std::string& what) const {
+  if (!node_.IsMap()) fail(what, "expected a mapping of fields");
+}
+
+void YamlReader::only_keys(const std::set<std::string>& known, const std::string& prefix) const {
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) fail(kv.first, prefix + "(key)", "a key must be a plain name");
+    const std::string key = kv.first.Scalar();
+    if (!known.count(key)) fail(kv.first, prefix + key, "unknown field");
+  }
+}
+
+bool YamlReader::has(const std::string& key) const {
+  return node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+double YamlReader::number_in(const std::string& key, const std::string& field, double fallback,
+                             double lo, double hi, const std::string& unit) const {
+  if (!has(key)) return fallback;
+  const double v = scalar<double>(node_[key], field);
+  if (v < lo || v > hi) {
+    std::ostringstream range;
+    range << "must be in [" << lo << ", " << hi << "]" << unit << ", not " << node_[key].Scalar();
+    fail(node_[key], field, range.str());
+  }
+  return v;
+}
+
+std::vector<std::string> YamlReader::strings(const std::string& key,
+                                             const std::string& field) const {
+  if (!has(key)) return {};
+  const YAML::Node n = node_[key];
+  if (n.IsScalar()) return {n.Scalar()};
+  if (!n.IsSequence()) fail(n, field, "expected a list of strings");
+  std::vector<std::string> out;
+  for (const auto& item : n) {
+    if (!item.IsScalar()) fail(item, field, "expected a list of strings");
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
+namespace {
+
+using Reader = YamlReader;
 
 std::string resolve(const fs::path& base_dir, const std::string& p) {
   const fs::path path(p);
   return (path.is_absolute() ? path : base_dir / path).lexically_normal().string();
+}
+
+// An input file named by a field: it must exist and be a file.
+std::string input_file(const Reader& r, const YAML::Node& at, const std::string& field,
+                       const fs::path& dir, const std::string& entry) {
+  if (entry.empty()) r.fail(at, field, "an empty file name");
+  const std::string path = resolve(dir, entry);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) r.fail(at, field, "file not found: " + path);
+  if (!fs::is_regular_file(path, ec)) r.fail(at, field, "not a file: " + path);
+  return path;
+}
+
+// SUMO options that bevsim sets itself (sim/sumo/backend.hpp) or that would break determinism
+// (`--random` ignores the seed) or replace every input (`-c`).
+const std::set<std::string>& owned_sumo_options() {
+  static const std::set<std::string> owned = {"--seed",
+                                              "--random",
+                                              "--step-length",
+                                              "-n",
+                                              "--net-file",
+                                              "--net",
+                                              "-r",
+                                              "--route-files",
+                                              "--routes",
+                                              "-a",
+                                              "--additional-files",
+                                              "--additional",
+                                              "-c",
+                                              "--configuration-file",
+                                              "--collision.action",
+                                              "--time-to-teleport"};
+  return owned;
 }
 
 EgoSpec read_ego(const Reader& parent) {
@@ -105,10 +171,12 @@ EgoSpec read_ego(const Reader& parent) {
   r.require_map("ego");
   r.only_keys({"id", "route", "from", "to", "depart_s", "type", "depart_lane", "depart_speed"}, "ego.");
   ego.id = r.get<std::string>("id", "ego.id", ego.id);
+  if (ego.id.empty()) r.fail(r.at("id"), "ego.id", "must not be empty");
   ego.route = r.strings("route", "ego.route");
   ego.from = r.get<std::string>("from", "ego.from", "");
   ego.to = r.get<std::string>("to", "ego.to", "");
-  ego.depart_s = r.get<double>("depart_s", "ego.depart_s", 0.0);
+  ego.depart_s =
+      r.number_in("depart_s", "ego.depart_s", 0.0, 0.0, kMaxEgoDepartS, " s of SUMO time");
   ego.vehicle_type = r.get<std::string>("type", "ego.type", ego.vehicle_type);
   ego.depart_lane = r.get<std::string>("depart_lane", "ego.depart_lane", ego.depart_lane);
   ego.depart_speed = r.get<std::string>("depart_speed", "ego.depart_speed", ego.depart_speed);
@@ -124,6 +192,21 @@ EgoSpec read_ego(const Reader& parent) {
   return ego;
 }
 
+// The ego's edges must be edges of the network: SUMO would otherwise fail later, with a message
+// that names neither the file nor, for `to`, the right edge.
+void check_ego_edges(const Reader& scenario, const EgoSpec& ego, const std::string& network) {
+  const std::vector<std::string> ids = network_edge_ids(network);
+  if (ids.empty()) return;  // a compressed network: SUMO checks it
+  const Reader r(scenario.file(), scenario.at("ego"));
+  auto check = [&](const std::string& key, const std::string& edge) {
+    if (!std::binary_search(ids.begin(), ids.end(), edge))
+      r.fail(r.at(key), "ego." + key, "edge `" + edge + "` is not in the network " + network);
+  };
+  if (!ego.from.empty()) check("from", ego.from);
+  if (!ego.to.empty()) check("to", ego.to);
+  for (const std::string& edge : ego.route) check("route", edge);
+}
+
 // Parses one scenario from an already-loaded YAML document.
 Scenario read_scenario(const std::string& path, const YAML::Node& root) {
   Reader r(path, root);
@@ -135,21 +218,30 @@ Scenario read_scenario(const std::string& path, const YAML::Node& root) {
   const fs::path dir = fs::path(s.file).parent_path();
   if (!r.has("name")) r.fail("name", "missing");
   s.name = r.get<std::string>("name", "name", "");
+  if (const std::string why = file_name_problem(s.name); !why.empty())
+    r.fail(r.at("name"), "name",
+           "`" + s.name + "` " + why + "; it names the scenario's output files");
   if (!r.has("network")) r.fail("network", "missing (a SUMO .net.xml, relative to this file)");
-  s.network = resolve(dir, r.get<std::string>("network", "network", ""));
-  if (!fs::exists(s.network)) r.fail(r.at("network"), "network", "file not found: " + s.network);
-  for (const std::string& route : r.strings("routes", "routes")) {
-    s.routes.push_back(resolve(dir, route));
-    if (!fs::exists(s.routes.back())) r.fail(r.at("routes"), "routes", "file not found: " + s.routes.back());
-  }
-  for (const std::string& add : r.strings("additional", "additional")) {
-    s.additional.push_back(resolve(dir, add));
-    if (!fs::exists(s.additional.back()))
-      r.fail(r.at("additional"), "additional", "file not found: " + s.additional.back());
-  }
+  s.network =
+      input_file(r, r.at("network"), "network", dir, r.get<std::string>("network", "network", ""));
+  for (const std::string& route : r.strings("routes", "routes"))
+    s.routes.push_back(input_file(r, r.at("routes"), "routes", dir, route));
+  for (const std::string& add : r.strings("additional", "additional"))
+    s.additional.push_back(input_file(r, r.at("additional"), "additional", dir, add));
   s.duration_s = r.get<double>("duration_s", "duration_s", s.duration_s);
+  if (s.duration_s <= 0.0 || s.duration_s > kMaxScenarioDurationS)
+    r.fail(r.at("duration_s"), "duration_s",
+           "must be in (0, " + std::to_string(static_cast<int>(kMaxScenarioDurationS)) +
+               "] s, not " + r.at("duration_s").Scalar());
   s.step_length_s = r.get<double>("step_length_s", "step_length_s", s.step_length_s);
+  if (s.step_length_s <= 0.0 || s.step_length_s > 1.0)
+    r.fail(r.at("step_length_s"), "step_length_s",
+           "must be in (0, 1] s, not " + r.at("step_length_s").Scalar());
+  if (s.duration_s < s.step_length_s)
+    r.fail(r.at("duration_s"), "duration_s",
+           "is shorter than one tick (step_length_s " + std::to_string(s.step_length_s) + " s)");
   s.seed = r.get<int>("seed", "seed", s.seed);
+  if (s.seed < 0) r.fail(r.at("seed"), "seed", "must be >= 0, not " + std::to_string(s.seed));
   s.ego = read_ego(r);
   const std::string bg = r.get<std::string>("background", "background", "reactive");
   if (bg == "reactive") {
@@ -160,41 +252,76 @@ Scenario read_scenario(const std::string& path, const YAML::Node& root) {
     r.fail(r.at("background"), "background", "must be `reactive` or `replay`, not `" + bg + "`");
   }
   s.sumo_args = r.strings("sumo_args", "sumo_args");
+  for (const std::string& arg : s.sumo_args)
+    if (owned_sumo_options().count(arg.substr(0, arg.find('='))))
+      r.fail(r.at("sumo_args"), "sumo_args", "`" + arg + "` is set by bevsim itself");
+  if (!s.ego.existing) check_ego_edges(r, s.ego, s.network);
   try {
     s.validate();
   } catch (const Error& e) {
     // validate() names the field; add the file and line of the document.
-    throw Error(path + ":" + std::to_string(root.Mark().line + 1) + ": " + e.what());
+    throw Error(path + ":" + std::to_string(yaml_line(root)) + ": " + e.what());
   }
   return s;
 }
 
 }  // namespace
 
+std::vector<std::string> network_edge_ids(const std::string& network_path) {
+  if (network_path.size() > 3 && network_path.compare(network_path.size() - 3, 3, ".gz") == 0)
+    return {};
+  const std::string xml = read_file(network_path);
+  std::vector<std::string> ids;
+  // A scan of the `<edge ...>` tags is enough: SUMO writes them with double-quoted attributes,
+  // and internal edges (inside junctions) carry function="internal" and ids starting with ':'.
+  for (std::size_t at = xml.find("<edge"); at != std::string::npos;
+       at = xml.find("<edge", at + 5)) {
+    const char after = at + 5 < xml.size() ? xml[at + 5] : '>';
+    if (after != ' ' && after != '\t' && after != '\n' && after != '\r') continue;  // <edges>, ...
+    const std::size_t end = xml.find('>', at);
+    if (end == std::string::npos) break;
+    const std::string tag = xml.substr(at, end - at);
+    const std::size_t id_at = tag.find(" id=\"");
+    if (id_at == std::string::npos) continue;
+    const std::size_t id_end = tag.find('"', id_at + 5);
+    if (id_end == std::string::npos) continue;
+    const std::string id = tag.substr(id_at + 5, id_end - id_at - 5);
+    if (!id.empty() && id[0] != ':' && tag.find("function=\"internal\"") == std::string::npos)
+      ids.push_back(id);
+  }
+  if (ids.empty()) throw Error(network_path + ": not a SUMO network (no <edge> element)");
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
 void Scenario::validate() const {
   auto bad = [](const std::string& field, const std::string& why) { throw Error(field + ": " + why); };
-  if (name.empty()) bad("name", "must not be empty");
-  if (!std::isfinite(duration_s) || duration_s <= 0.0) bad("duration_s", "must be a positive number of seconds");
+  if (const std::string why = file_name_problem(name); !why.empty())
+    bad("name", "`" + name + "` " + why);
+  if (!std::isfinite(duration_s) || duration_s <= 0.0 || duration_s > kMaxScenarioDurationS)
+    bad("duration_s",
+        "must be in (0, " + std::to_string(static_cast<int>(kMaxScenarioDurationS)) + "] s");
   if (!std::isfinite(step_length_s) || step_length_s <= 0.0 || step_length_s > 1.0)
     bad("step_length_s", "must be in (0, 1] s");
-  if (!std::isfinite(ego.depart_s) || ego.depart_s < 0.0) bad("ego.depart_s", "must be >= 0");
+  if (!std::isfinite(ego.depart_s) || ego.depart_s < 0.0 || ego.depart_s > kMaxEgoDepartS)
+    bad("ego.depart_s",
+        "must be in [0, " + std::to_string(static_cast<int>(kMaxEgoDepartS)) + "] s");
   if (ego.id.empty()) bad("ego.id", "must not be empty");
   if (seed < 0) bad("seed", "must be >= 0");
-  static const std::set<std::string> owned = {"--seed", "--step-length", "-n", "--net-file", "-r",
-                                              "--route-files", "--collision.action", "--time-to-teleport"};
   for (const std::string& arg : sumo_args)
-    if (owned.count(arg)) bad("sumo_args", "`" + arg + "` is set by bevsim itself");
+    if (owned_sumo_options().count(arg.substr(0, arg.find('='))))
+      bad("sumo_args", "`" + arg + "` is set by bevsim itself");
 }
 
 Scenario load_scenario(const std::string& path) {
-  const YAML::Node root = parse_yaml(path);
+  const YAML::Node root = load_yaml_file(path);
   if (root.IsMap() && root["scenarios"].IsDefined())
     throw Error(path + ":1: (file): this is a suite, not a scenario");
   return read_scenario(path, root);
 }
 
 Suite load_suite(const std::string& path) {
-  const YAML::Node root = parse_yaml(path);
+  const YAML::Node root = load_yaml_file(path);
   Suite suite;
   suite.file = fs::absolute(path).lexically_normal().string();
   if (root.IsMap() && !root["scenarios"].IsDefined()) {
@@ -203,10 +330,11 @@ Suite load_suite(const std::string& path) {
     suite.items.push_back({s, s.seed});
     return suite;
   }
+  if (!root.IsMap()) throw Error(path + ":1: (file): expected a mapping (a scenario or a suite)");
   Reader r(path, root);
-  r.require_map("(suite)");
   r.only_keys({"name", "scenarios", "seeds", "duration_s"});
   suite.name = r.get<std::string>("name", "name", fs::path(path).stem().string());
+  if (suite.name.empty()) r.fail(r.at("name"), "name", "must not be empty");
   const fs::path dir = fs::path(suite.file).parent_path();
   std::vector<std::string> files;
   const std::vector<std::string> entries = r.strings("scenarios", "scenarios");
@@ -214,8 +342,7 @@ Suite load_suite(const std::string& path) {
   for (const std::string& entry : entries) {
     const std::string pattern = resolve(dir, entry);
     if (pattern.find_first_of("*?[") == std::string::npos) {
-      if (!fs::exists(pattern)) r.fail(r.at("scenarios"), "scenarios", "file not found: " + pattern);
-      files.push_back(pattern);
+      files.push_back(input_file(r, r.at("scenarios"), "scenarios", dir, entry));
       continue;
     }
     glob_t g{};
@@ -230,23 +357,34 @@ Suite load_suite(const std::string& path) {
     const YAML::Node n = r.at("seeds");
     if (!n.IsSequence() || n.size() == 0) r.fail(n, "seeds", "expected a non-empty list of integers");
     for (const auto& item : n) {
-      try {
-        seeds.push_back(item.as<int>());
-      } catch (const YAML::Exception&) {
-        r.fail(item, "seeds", "cannot read '" + (item.IsScalar() ? item.Scalar() : "?") + "' as an integer");
-      }
-      if (seeds.back() < 0) r.fail(item, "seeds", "must be >= 0");
+      const int seed = r.scalar<int>(item, "seeds");
+      if (seed < 0) r.fail(item, "seeds", "must be >= 0, not " + std::to_string(seed));
+      if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end())
+        r.fail(item, "seeds", "seed " + std::to_string(seed) + " is listed twice");
+      seeds.push_back(seed);
     }
   }
   const bool override_duration = r.has("duration_s");
   const double duration = r.get<double>("duration_s", "duration_s", 0.0);
-  if (override_duration && (!std::isfinite(duration) || duration <= 0.0))
-    r.fail(r.at("duration_s"), "duration_s", "must be a positive number of seconds");
+  if (override_duration && (duration <= 0.0 || duration > kMaxScenarioDurationS))
+    r.fail(r.at("duration_s"), "duration_s",
+           "must be in (0, " + std::to_string(static_cast<int>(kMaxScenarioDurationS)) +
+               "] s, not " + r.at("duration_s").Scalar());
   std::sort(files.begin(), files.end());
   files.erase(std::unique(files.begin(), files.end()), files.end());
+  std::map<std::string, std::string> file_of_name;
   for (const std::string& file : files) {
     Scenario s = load_scenario(file);
-    if (override_duration) s.duration_s = duration;
+    const auto [it, added] = file_of_name.emplace(s.name, file);
+    if (!added)
+      r.fail(r.at("scenarios"), "scenarios",
+             "two scenarios are named `" + s.name + "` (" + it->second + " and " + file +
+                 "); their outputs would overwrite each other");
+    if (override_duration) {
+      if (duration < s.step_length_s)
+        r.fail(r.at("duration_s"), "duration_s", "is shorter than one tick of " + file);
+      s.duration_s = duration;
+    }
     if (seeds.empty()) {
       suite.items.push_back({s, s.seed});
     } else {

@@ -10,6 +10,12 @@
 
 namespace bevsim {
 
+// Bounds the loader enforces, so that a typo cannot make a run that never ends: a scenario lasts
+// at most an hour of scenario clock, and the ego departs within the first hour of SUMO time
+// (SUMO is stepped tick by tick until then).
+inline constexpr double kMaxScenarioDurationS = 3600.0;  // s
+inline constexpr double kMaxEgoDepartS = 3600.0;         // s
+
 // Which vehicle is the ego. Either `id` names a vehicle of the route files (`existing`), or
 // bevsim adds the ego itself with `route` (edge ids) or `from`/`to` (edges, SUMO routes it).
 struct EgoSpec {
@@ -17,7 +23,8 @@ struct EgoSpec {
   bool existing = false;                  // the ego is a vehicle of the route files
   std::vector<std::string> route;         // edge ids, when bevsim adds the ego
   std::string from, to;                   // edge ids, when bevsim adds the ego
-  double depart_s = 0.0;                  // s of SUMO time, when bevsim adds the ego
+  double depart_s = 0.0;                  // s of SUMO time, when bevsim adds the ego, in
+                                          // [0, kMaxEgoDepartS]
   std::string vehicle_type = "DEFAULT_VEHTYPE";
   std::string depart_lane = "best";       // SUMO departLane
   std::string depart_speed = "max";       // SUMO departSpeed
@@ -31,12 +38,13 @@ enum class Background {
 const char* to_string(Background b);
 
 struct Scenario {
-  std::string name;
+  std::string name;  // also a file name: see file_name_problem() in sim/world/io.hpp
   std::string file;                  // the YAML it came from (absolute), for messages
   std::string network;               // .net.xml, absolute
   std::vector<std::string> routes;   // route/trip files, absolute
   std::vector<std::string> additional;  // SUMO additional files (e.g. signal programs), absolute
-  double duration_s = 30.0;          // s of scenario clock, counted from the ego's first tick
+  double duration_s = 30.0;             // s of scenario clock, counted from the ego's first tick,
+                                        // in (0, kMaxScenarioDurationS]
   double step_length_s = 0.1;        // s per tick
   int seed = 1;                      // SUMO --seed
   EgoSpec ego;
@@ -59,12 +67,19 @@ struct Suite {
   std::vector<SuiteItem> items;  // ordered by scenario name, then seed
 };
 
-// Reads and validates one scenario file.
+// Reads and validates one scenario file. Besides each field, it checks that the ego's edges
+// (`from`, `to`, `route`) are edges of the network, so that a typo is reported with its line.
 Scenario load_scenario(const std::string& path);
 
 // Reads a suite file, or a single scenario file as a suite of one. A suite lists
-// `scenarios:` (paths or glob patterns, relative to the suite file) and optional `seeds:`
-// (default: each scenario's own seed) and `duration_s:` (overrides every scenario's).
+// `scenarios:` (paths or glob patterns, relative to the suite file; a file matched twice counts
+// once) and optional `seeds:` (default: each scenario's own seed; no seed twice) and `duration_s:`
+// (overrides every scenario's). Two scenario files with the same `name` are an error, since
+// their outputs would overwrite each other.
 Suite load_suite(const std::string& path);
+
+// The ids of the normal (not internal) edges of a SUMO .net.xml, sorted. Throws bevsim::Error
+// naming the file when it cannot be read or has no edge.
+std::vector<std::string> network_edge_ids(const std::string& network_path);
 
 }  // namespace bevsim

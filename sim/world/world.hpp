@@ -142,4 +142,15 @@ struct RoadMap {
 // mitred joins. Used for lane boundaries.
 Polyline offset_polyline(const Polyline& line, double offset);
 
+// The dynamics of a vehicle type, as SUMO's vType gives them. The defaults are SUMO's default
+// passenger car.
+struct VehicleDynamics {
+  double accel = 2.6;            // m/s^2, the most it accelerates
+  double decel = 4.5;            // m/s^2, how hard it brakes by choice
+  double emergency_decel = 9.0;  // m/s^2, the most it can brake
+  double length = 5.0;           // m
+  double max_speed = 55.55;      // m/s
+  double sigma = 0.5;            // Krauss driver imperfection (dawdling), in [0, 1]
+};
+
 }  // namespace bevsim

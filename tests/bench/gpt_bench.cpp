@@ -1,7 +1,7 @@
 // Benchmarks of the BEVGPT model (docs/DESIGN.md target: a `small` decision with the KV cache
 // <= 5 ms on one core).
 //   BM_GptDecide        small, one decision with the KV cache at full context (K steps cached,
-//                       the window sliding every call), one torch thread
+//                       the window sliding every call), one torch thread, process CPU time
 //   BM_GptDecideNoCache the same decision by the full recompute over the last K frames
 //   BM_GptTrainStep     small, one optimizer step on a batch of `batch_size` sequences of K steps;
 //                       the argument is the torch thread count; reports samples/s
@@ -42,7 +42,9 @@ void BM_GptDecide(benchmark::State& state) {
   }
   state.counters["cached_steps"] = model.cached_steps();
 }
-BENCHMARK(BM_GptDecide)->Unit(benchmark::kMillisecond);
+// Process CPU time, so that BLAS or OpenMP workers spinning beside the caller show up (the
+// thread policy of GptRuntime must leave none).
+BENCHMARK(BM_GptDecide)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 void BM_GptDecideNoCache(benchmark::State& state) {
   const GptConfig c = GptConfig::preset("small");

@@ -8,6 +8,9 @@
 #include <deque>
 
 #include "agent/idm_policy.hpp"
+#ifdef BEVSIM_HAVE_GPT
+#include "agent/gpt_policy.hpp"
+#endif
 #include "planner/planner.hpp"
 #include "sim/loop/runner.hpp"
 #include "sim/world/scenario.hpp"
@@ -58,10 +61,10 @@ void BM_ClosedLoopTick(benchmark::State& state) {
   agent::IdmPolicy idm;
   idm.begin_run(world->road_map());
   const std::vector<std::string> route = world->ego_route();
-  const agent::RoutePath path = agent::build_route_path(world->road_map(), route, world->frame().ego.pose);
+  const RoutePath path = build_route_path(world->road_map(), route, world->frame().ego.pose);
   Scorer scorer(world->road_map(), path.points);
   planner::Planner planner;
-  const planner::Limits limits = default_limits();
+  const planner::Limits limits = limits_for(world->ego_dynamics());
   std::deque<Frame> history;
   long tick = 0;
   for (auto _ : state) {
@@ -93,6 +96,56 @@ void BM_ClosedLoopTick(benchmark::State& state) {
   state.SetLabel("idm + planner + Box2D scoring + SUMO step + snapshot");
 }
 BENCHMARK(BM_ClosedLoopTick)->Iterations(250)->Unit(benchmark::kMicrosecond);
+
+#ifdef BEVSIM_HAVE_GPT
+// BM_ClosedLoopTick with the shipped GPT model deciding every tick (BEV raster, KV-cached
+// decision, cubic fit), in process CPU time so that any BLAS or OpenMP worker spinning beside
+// the loop counts. DESIGN.md target: <= 1.2x (BM_GptDecide + BM_ClosedLoopTick).
+void BM_ClosedLoopTickGpt(benchmark::State& state) {
+  auto world = warm_grid(EgoMode::external);
+  agent::GptPolicy gpt(std::string(BEVSIM_SOURCE_DIR) + "/agent/models/bevgpt-small.pt",
+                       agent::GptRuntime{"cpu", 1});
+  gpt.begin_run(world->road_map());
+  const std::vector<std::string> route = world->ego_route();
+  const RoutePath path = build_route_path(world->road_map(), route, world->frame().ego.pose);
+  Scorer scorer(world->road_map(), path.points);
+  planner::Planner planner;
+  const planner::Limits limits = limits_for(world->ego_dynamics());
+  std::deque<Frame> history;
+  long tick = 0;
+  for (auto _ : state) {
+    history.push_back(world->frame());
+    if (history.size() > 8) history.pop_front();
+    const Frame& now = history.back();
+    if (!world->ego_present()) {
+      state.SkipWithError("the ego left the network");
+      break;
+    }
+    PolicyInput input;
+    input.history = &history;
+    input.map = &world->road_map();
+    input.ego_route = &route;
+    input.tick = tick++;
+    const Decision d = gpt.decide(input);
+    planner::PlanRequest request;
+    request.p0 = now.ego.pose.position();
+    request.v0 = now.ego.speed * now.ego.pose.heading();
+    request.theta0 = now.ego.pose.yaw;
+    request.limits = limits;
+    for (const Vec2& w : d.waypoints_ego) request.waypoints.push_back(world_from_body(now.ego.pose, w));
+    const planner::PlanResult plan = planner.plan(request);
+    const planner::FlatState next = plan.trajectory.evaluate(0.1);
+    world->place_ego({next.x, next.y, next.theta});
+    world->step();
+    benchmark::DoNotOptimize(scorer.score(now));
+  }
+  state.SetLabel("gpt (bevgpt-small) + planner + Box2D scoring + SUMO step + snapshot");
+}
+BENCHMARK(BM_ClosedLoopTickGpt)
+    ->Iterations(250)
+    ->Unit(benchmark::kMicrosecond)
+    ->MeasureProcessCPUTime();
+#endif
 
 }  // namespace
 }  // namespace bevsim

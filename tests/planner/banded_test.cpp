@@ -43,7 +43,7 @@ void expect_solves_like_dense_lu(std::mt19937& rng) {
     lu.solve_transposed(xt);
     const Eigen::MatrixXd x_ref = dense.fullPivLu().solve(b);
     const Eigen::MatrixXd xt_ref = dense.transpose().fullPivLu().solve(b.leftCols(2));
-    EXPECT_LT((x - x_ref).norm(), 1e-9 * (1.0 + x_ref.norm())) << "n=" << n;
+    EXPECT_LT((x - x_ref).norm(), 1e-9 * (1.0 + x_ref.norm())) << "n=" << n << " bands " << lower << "," << upper;
     EXPECT_LT((xt - xt_ref).norm(), 1e-9 * (1.0 + xt_ref.norm())) << "n=" << n;
     // Backward stability: the residual is small relative to |A| |x|.
     EXPECT_LT((dense * x - b).norm(), 1e-13 * dense.norm() * x.norm());
@@ -58,6 +58,7 @@ TEST(BandedLU, SolvesLikeDenseLuWithPivoting) {
   expect_solves_like_dense_lu<3, 3>(rng);
   expect_solves_like_dense_lu<4, 1>(rng);
   expect_solves_like_dense_lu<0, 2>(rng);
+  expect_solves_like_dense_lu<4, 3>(rng);  // the lateral system of a departure
 }
 
 TEST(BandedLU, ReportsSingularAndNonFiniteMatrices) {

@@ -6,16 +6,19 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <vector>
 
 #include "planner/min_jerk.hpp"
 
 namespace bevsim::planner::testing {
 
-// Returns the physical coefficients of every piece. Scalar = long double gives a high-accuracy
-// reference; double is the fair baseline for timing.
+// Returns the physical coefficients of every piece, ignoring depart_heading (see
+// dense_kkt_solve below). Scalar = long double gives a high-accuracy reference; double is the
+// fair baseline for timing. `lateral_start` adds p''(0) = 0 (when a0 is free) and p'''(0) = 0
+// for both coordinates: the start constraints that a departure puts on its lateral coordinate.
 template <typename Scalar>
-std::vector<Coeffs> dense_kkt_solve(const MinJerkProblem& problem) {
+std::vector<Coeffs> dense_kkt_solve_plain(const MinJerkProblem& problem, bool lateral_start) {
   using Mat = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
   const int M = static_cast<int>(problem.waypoints.size());
   const int n = 6 * M;  // normalised coefficients c~_{i,k} = c_{i,k} T_i^k, per dimension
@@ -52,6 +55,10 @@ std::vector<Coeffs> dense_kkt_solve(const MinJerkProblem& problem) {
   add([&](auto& r) { derivative(r, 0, 0, 0, 1); }, problem.p0);
   add([&](auto& r) { derivative(r, 0, 1, 0, 1); }, problem.v0);
   if (problem.a0) add([&](auto& r) { derivative(r, 0, 2, 0, 1); }, *problem.a0);
+  if (lateral_start) {
+    if (!problem.a0) add([&](auto& r) { derivative(r, 0, 2, 0, 1); }, zero);
+    add([&](auto& r) { derivative(r, 0, 3, 0, 1); }, zero);
+  }
   for (int i = 0; i + 1 < M; ++i) {
     if (soft) {
       add(
@@ -110,6 +117,36 @@ std::vector<Coeffs> dense_kkt_solve(const MinJerkProblem& problem) {
       for (int d = 0; d < 2; ++d) coeffs[i](d, k) = static_cast<double>(x(6 * i + k, d) * inv_T_k);
       inv_T_k /= T(i);
     }
+  }
+  return coeffs;
+}
+
+// The reference for any problem. A departure is posed in the frame of its heading as two
+// problems: the longitudinal coordinate without and the lateral one with the start constraints
+// (a given a0 lies along the heading, so its lateral part is the 0 that the constraint asks).
+template <typename Scalar>
+std::vector<Coeffs> dense_kkt_solve(const MinJerkProblem& problem) {
+  if (!problem.depart_heading) return dense_kkt_solve_plain<Scalar>(problem, false);
+  const double h = *problem.depart_heading;
+  Eigen::Matrix2d world_from_heading;
+  world_from_heading << std::cos(h), -std::sin(h), std::sin(h), std::cos(h);
+  const Eigen::Matrix2d heading_from_world = world_from_heading.transpose();
+  MinJerkProblem local = problem;
+  local.depart_heading.reset();
+  local.p0 = heading_from_world * problem.p0;
+  local.v0 = heading_from_world * problem.v0;
+  if (problem.a0) local.a0 = Eigen::Vector2d((heading_from_world * *problem.a0).x(), 0.0);
+  for (Eigen::Vector2d& w : local.waypoints) w = heading_from_world * w;
+  local.v_final = heading_from_world * problem.v_final;
+  if (problem.a_final) local.a_final = heading_from_world * *problem.a_final;
+  const std::vector<Coeffs> lon = dense_kkt_solve_plain<Scalar>(local, false);
+  const std::vector<Coeffs> lat = dense_kkt_solve_plain<Scalar>(local, true);
+  std::vector<Coeffs> coeffs(lon.size());
+  for (size_t i = 0; i < lon.size(); ++i) {
+    Coeffs both;
+    both.row(0) = lon[i].row(0);
+    both.row(1) = lat[i].row(1);
+    coeffs[i] = world_from_heading * both;
   }
   return coeffs;
 }

@@ -172,6 +172,97 @@ TEST(MinJerk, MatchesDenseKktReference) {
   expect_same_trajectory(p, banded, testing::dense_kkt_solve<long double>(p), 1e-8, -1);
 }
 
+// A departure: the problem of random_problem() started from (nearly) rest along a random heading.
+MinJerkProblem random_departure(std::mt19937& rng, int M, bool soft) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  MinJerkProblem p = random_problem(rng, M, soft);
+  const double heading = M_PI * u(rng);
+  const Vector2d h(std::cos(heading), std::sin(heading));
+  p.depart_heading = heading;
+  p.v0 = h * (0.5 + 0.5 * u(rng));  // 0 .. 1 m/s along the heading
+  if (p.a0) p.a0 = h * (2.0 * u(rng));
+  return p;
+}
+
+TEST(MinJerk, DepartureMatchesDenseKktReference) {
+  // The first-knot conditions of a departure, (8/T) [p'''] - [p''''] = 0 and the soft balance
+  // with (20/T^2) [p'''], are derived by hand; the dense KKT system only states the constraints.
+  std::mt19937 rng(41);
+  for (int trial = 0; trial < 24; ++trial) {
+    const int M = trial < 4 ? 2 + trial : 2 + static_cast<int>(rng() % 45);
+    const MinJerkProblem p = random_departure(rng, M, /*soft=*/trial % 2 == 1);
+    ASSERT_EQ(validate(p), "");
+    MinJerkSolver solver;
+    ASSERT_TRUE(solver.solve(p)) << trial;
+    const std::vector<Coeffs> dense = testing::dense_kkt_solve<long double>(p);
+    expect_same_trajectory(p, solver.all_coeffs(), dense, 1e-8, trial);
+  }
+}
+
+TEST(MinJerk, DepartureLeavesAlongTheHeadingAndInterpolates) {
+  std::mt19937 rng(43);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int M = 2 + static_cast<int>(rng() % 40);
+    MinJerkProblem p = random_departure(rng, M, /*soft=*/false);
+    p.v0.setZero();
+    MinJerkSolver solver;
+    ASSERT_TRUE(solver.solve(p));
+    const Vector2d h(std::cos(*p.depart_heading), std::sin(*p.depart_heading));
+    const Vector2d left(-h.y(), h.x());
+    const Piece first{p.durations[0], solver.coeffs(0)};
+    // No acceleration and no jerk across the heading at the start...
+    EXPECT_NEAR(left.dot(first.acceleration(0.0)), 0.0, 1e-9) << trial;
+    EXPECT_NEAR(left.dot(first.jerk(0.0)), 0.0, 1e-8) << trial;
+    if (p.a0) {
+      EXPECT_NEAR(h.dot(first.acceleration(0.0)), h.dot(*p.a0), 1e-9);
+    }
+    // ...so the motion starts along it (or against it, when the waypoints lie behind).
+    const Vector2d v = first.velocity(1e-4 * p.durations[0]);
+    if (v.norm() > 1e-12) {
+      EXPECT_GT(std::abs(v.normalized().dot(h)), 0.999) << trial;
+    }
+    // And the waypoints stay hard, C2 through every knot.
+    for (int i = 0; i < M; ++i) {
+      const Piece piece{p.durations[i], solver.coeffs(i)};
+      EXPECT_LT((piece.position(piece.duration) - p.waypoints[i]).norm(), 1e-9);
+      if (i + 1 == M) break;
+      const Piece next{p.durations[i + 1], solver.coeffs(i + 1)};
+      for (int m = 0; m <= 2; ++m) {
+        const Vector2d end = piece.derivative(m, piece.duration);
+        EXPECT_LT((end - next.derivative(m, 0.0)).norm(), 1e-9 * (1.0 + end.norm())) << m;
+      }
+    }
+  }
+}
+
+TEST(MinJerk, ReusedFactorsGiveBitIdenticalResults) {
+  // A solver keeps its factorisation while the matrix does not change; what it returns must not
+  // depend on whether it did.
+  std::mt19937 rng(47);
+  const MinJerkProblem a = random_problem(rng, 30, false);
+  MinJerkProblem b = a;  // other durations: another matrix
+  b.durations[7] *= 1.5;
+  MinJerkProblem a_moved = a;  // the same matrix, another right-hand side
+  for (Vector2d& w : a_moved.waypoints) w += Vector2d(0.3, -0.2);
+  a_moved.v0 *= 0.5;
+  MinJerkProblem a_soft = a;
+  a_soft.soft_weight = 10.0;
+  const MinJerkProblem a_departure = random_departure(rng, 30, false);
+  const std::vector<const MinJerkProblem*> sequence = {&a, &a_moved, &b, &a, &a_soft, &a,
+                                                       &a_departure, &a_departure, &a_moved};
+  MinJerkSolver reused;
+  for (size_t k = 0; k < sequence.size(); ++k) {
+    ASSERT_TRUE(reused.solve(*sequence[k]));
+    MinJerkSolver fresh;
+    ASSERT_TRUE(fresh.solve(*sequence[k]));
+    for (int i = 0; i < fresh.num_pieces(); ++i) {
+      for (int j = 0; j < 12; ++j) {
+        ASSERT_EQ(reused.coeffs(i)(j), fresh.coeffs(i)(j)) << "step " << k << " piece " << i;
+      }
+    }
+  }
+}
+
 // Central finite difference of f at x along one input, with a step relative to its size.
 template <typename F>
 double central_difference(F&& f, double* x) {
@@ -327,6 +418,20 @@ TEST(MinJerk, RejectsBadProblems) {
   bad = good;
   bad.soft_weight = -1.0;
   expect_rejected(bad, "soft_weight");
+  bad = good;
+  bad.depart_heading = nan;
+  expect_rejected(bad, "depart_heading");
+  bad = good;
+  bad.waypoints.resize(1);
+  bad.durations.resize(1);
+  bad.depart_heading = 0.0;
+  expect_rejected(bad, "depart_heading");
+  bad = good;
+  bad.depart_heading = 0.0;
+  bad.a0 = Vector2d(1.0, 0.5);  // a departure along +x has no lateral acceleration
+  expect_rejected(bad, "a0");
+  bad.a0 = Vector2d(1.0, 0.0);
+  EXPECT_EQ(validate(bad), "");
   // Durations so extreme that the powers overflow: either rejected or finite, never inf/NaN.
   bad = good;
   bad.durations = {1e-80, 1e80};

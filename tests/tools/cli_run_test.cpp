@@ -26,12 +26,52 @@ TEST(CliRun, SmokeSuiteWithExpertIsDeterministicAndScoresZero) {
   EXPECT_EQ(ra, rb) << "results.json must be byte-identical across runs";
   const auto doc = nlohmann::json::parse(ra);
   ASSERT_EQ(doc["scenarios"].size(), 4u);
+  // Expert replay places the ego at the reference poses: zero error and no collision, off-road
+  // or red light by construction, at every horizon; and it drives as far as the reference did.
+  auto starts_with = [](const std::string& key, const char* prefix) {
+    return key.rfind(prefix, 0) == 0;
+  };
   for (const auto& s : doc["scenarios"]) {
+    SCOPED_TRACE(s["name"].get<std::string>());
     EXPECT_EQ(s["status"], "ok") << s.dump();
     EXPECT_EQ(s["policy"], "expert");
     EXPECT_GT(s["ticks"].get<int>(), 100);
     EXPECT_GT(s["ego_distance_m"].get<double>(), 50.0);
     for (const char* key : {"name", "seed", "error"}) EXPECT_TRUE(s.contains(key)) << key;
+    const auto& m = s["metrics"];
+    int zero_error_keys = 0;
+    for (const auto& [key, value] : m.items()) {
+      ASSERT_TRUE(value.is_number()) << key;
+      if (starts_with(key, "L2@") || starts_with(key, "CR@") || starts_with(key, "OR@") ||
+          starts_with(key, "collisions@") || starts_with(key, "red_light@")) {
+        EXPECT_EQ(value.get<double>(), 0.0) << key;
+        ++zero_error_keys;
+      }
+    }
+    for (const char* key :
+         {"L2@0.5s", "L2@1s", "L2@2s", "L2@3s", "L2@4s", "L2@full", "CR@4s", "CR@full", "OR@4s",
+          "OR@full", "collisions@full", "red_light@full", "progress@full"})
+      EXPECT_TRUE(m.contains(key)) << key;
+    EXPECT_GE(zero_error_keys, 14);
+    EXPECT_NEAR(m["progress@full"].get<double>(), s["ego_distance_m"].get<double>(), 1.0)
+        << "progress along the reference equals the distance driven";
+    EXPECT_EQ(s["counters"].value("policy_failures", 0.0), 0.0);
+    EXPECT_EQ(s["counters"].value("planner_fallbacks", 0.0), 0.0);
+    for (const auto& e : s["events"]) EXPECT_NE(e["type"], "collision") << e.dump();
+  }
+  // The suite summary agrees: the mean of zeros.
+  const auto& summary = doc["summary"];
+  EXPECT_EQ(summary["scenarios"], 4);
+  EXPECT_EQ(summary["failed"], 0);
+  for (const char* key : {"L2@full", "L2@4s", "CR@full", "OR@full"})
+    EXPECT_EQ(summary["metrics"][key], 0.0) << key;
+  // One trajectory per scenario, the executed path on top of the reference.
+  for (const auto& s : doc["scenarios"]) {
+    const auto trace = nlohmann::json::parse(
+        bevsim::read_file(a + "/trajectories/" + s["name"].get<std::string>() + "-s" +
+                          std::to_string(s["seed"].get<int>()) + ".json"));
+    EXPECT_EQ(trace["ego_path"], trace["reference_path"]) << s["name"];
+    EXPECT_GT(trace["ego_path"].size(), 100u);
   }
   const auto run_json = nlohmann::json::parse(bevsim::read_file(a + "/run.json"));
   EXPECT_TRUE(run_json.contains("wall_s"));

@@ -1,10 +1,14 @@
 // The other subcommands end to end: plan, record, logs info, render, eval-open, train --resume.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "sim/world/io.hpp"
 #include "tests/tools/cli_support.hpp"
@@ -21,7 +25,7 @@ TEST(CliPlan, StraightLineIsOkAndBadFieldsAreNamed) {
   nlohmann::json in;
   in["initial"] = {{"x", 0.0}, {"y", 0.0}, {"vx", 10.0}, {"vy", 0.0}};
   in["dt"] = 0.1;
-  in["limits"] = {{"v_max", 30.0}, {"a_max", 5.0}, {"steer_max", 0.6}, {"wheelbase", 2.7}};
+  in["limits"] = {{"v_max", 30.0}, {"accel", 5.0}, {"steer_max", 0.6}, {"wheelbase", 2.7}};
   for (int k = 1; k <= 40; ++k) in["waypoints"].push_back({1.0 * k, 0.0});
   const std::string path = tmp("plan.json"), out = tmp("traj.json");
   std::ofstream(path) << in.dump();
@@ -60,8 +64,14 @@ TEST(CliRecord, EveryVehicleBecomesASceneAndLogsInfoCountsThem) {
   const std::string info = bevsim::read_file(log);
   EXPECT_NE(info.find("scenes:        7 (from 1 runs)"), std::string::npos) << info;  // 6 queued cars + the ego
   EXPECT_NE(info.find("redlight_queue"), std::string::npos);
-  // Only the scenario's ego, appended to the same file: one more scene.
-  ASSERT_EQ(run_bevsim("record " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --out " + db +
+  // The same (scenario, seed) again would duplicate every scene: refused, naming the run.
+  EXPECT_EQ(run_bevsim("record " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --out " + db +
+                       " --egos ego --min-scene-s 10",
+                   log),
+            2);
+  EXPECT_NE(bevsim::read_file(log).find("redlight_queue seed 1"), std::string::npos) << bevsim::read_file(log);
+  // Another scenario's ego only, appended to the same file: one more scene.
+  ASSERT_EQ(run_bevsim("record " + kRoot + "/scenarios/intersection/intersection.yaml --out " + db +
                        " --egos ego --min-scene-s 10",
                    log),
             0);
@@ -99,30 +109,102 @@ TEST(CliRender, WritesFramesAndAVideo) {
                    out + ".log"),
             0)
       << bevsim::read_file(out + ".log");
-  int pngs = 0, videos = 0;
-  for (const auto& entry : fs::directory_iterator(out)) {
-    pngs += entry.path().extension() == ".png";
-    videos += entry.path().extension() == ".mp4" && fs::file_size(entry.path()) > 1000;
+  // Frames at t = 0, 5 and 10 s, each the BEV picture at scale 3 (672 px square) with the ego in
+  // magenta at (0.25 W, 0.5 H), road grey around it, and the scene changing between frames.
+  std::vector<std::string> pngs;
+  for (const auto& entry : fs::directory_iterator(out))
+    if (entry.path().extension() == ".png") pngs.push_back(entry.path().filename().string());
+  std::sort(pngs.begin(), pngs.end());
+  ASSERT_EQ(pngs,
+            (std::vector<std::string>{"frame_000000.png", "frame_000050.png", "frame_000100.png"}));
+  std::vector<cv::Mat> frames;
+  for (const std::string& name : pngs) {
+    const cv::Mat img = cv::imread(out + "/" + name, cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(img.type(), CV_8UC3) << name;
+    ASSERT_EQ(img.cols, 672) << name;
+    ASSERT_EQ(img.rows, 672) << name;
+    EXPECT_EQ(img.at<cv::Vec3b>(112 * 3 + 1, 56 * 3 + 1), cv::Vec3b(255, 0, 255))
+        << name << ": the ego";
+    int coloured = 0;
+    for (int v = 0; v < img.rows; v += 3)
+      for (int u = 0; u < img.cols; u += 3) {
+        const cv::Vec3b p = img.at<cv::Vec3b>(v, u);
+        coloured += !(p[0] == p[1] && p[1] == p[2]);
+      }
+    EXPECT_GT(coloured, 20) << name << ": actors and signals";
+    frames.push_back(img);
   }
-  EXPECT_EQ(pngs, 3);  // t = 0, 5 and 10 s
-  EXPECT_EQ(videos, 1);
+  EXPECT_GT(cv::norm(frames[0], frames[2], cv::NORM_L1), 0.0)
+      << "the queue moves between t = 0 and 10 s";
+  // The video holds the same frames at the same size.
+  cv::VideoCapture video(out + "/redlight_queue.mp4");
+  ASSERT_TRUE(video.isOpened());
+  EXPECT_EQ(static_cast<int>(video.get(cv::CAP_PROP_FRAME_WIDTH)), 672);
+  EXPECT_EQ(static_cast<int>(video.get(cv::CAP_PROP_FRAME_HEIGHT)), 672);
+  int video_frames = 0;
+  for (cv::Mat f; video.read(f);) ++video_frames;
+  EXPECT_EQ(video_frames, 3);
+  EXPECT_FALSE(fs::exists(out + "/.redlight_queue.tmp.mp4"));
 }
 
-TEST(CliEvalOpen, ConstantVelocityGetsEveryHorizon) {
-  const std::string out = tmp("eval-cv");
-  ASSERT_EQ(run_bevsim("eval-open --policy cv --data " + recorded_log() + " --split all --stride 20 --out " + out,
-                   out + ".log"),
-            0)
-      << bevsim::read_file(out + ".log");
+// Open-loop metrics of one policy on the recorded queue: every horizon, finite, growing with the
+// horizon, ADR (to the polyline) never above ADE (to the point), and the same decisions for
+// every policy.
+nlohmann::json eval_open(const std::string& policy, const std::string& out) {
+  const int rc = run_bevsim("eval-open --policy " + policy + " --data " + recorded_log() +
+                                " --split all --stride 20 --out " + out,
+                            out + ".log");
+  EXPECT_EQ(rc, 0) << bevsim::read_file(out + ".log");
   const auto doc = nlohmann::json::parse(bevsim::read_file(out + "/results.json"));
   const auto& m = doc["summary"]["metrics"];
-  for (const char* key : {"ADE@0.5s", "ADE@1s", "ADE@2s", "ADE@3s", "ADE@4s", "FDE@4s", "ADR@2s", "FDR@3s"})
-    ASSERT_TRUE(m.contains(key)) << key;
-  // The queue brakes to a stop at the red light, which constant velocity cannot foresee; and
-  // errors grow with the horizon.
-  EXPECT_GT(m["FDE@4s"].get<double>(), m["FDE@1s"].get<double>());
-  EXPECT_GT(m["ADE@4s"].get<double>(), 0.5);
-  EXPECT_LE(m["ADR@4s"].get<double>(), m["ADE@4s"].get<double>() + 1e-9);  // distance to the polyline
+  for (const char* metric : {"ADE", "FDE", "ADR", "FDR"}) {
+    double previous = -1.0;
+    for (const char* h : {"0.5s", "1s", "2s", "3s", "4s"}) {
+      const std::string key = std::string(metric) + "@" + h;
+      EXPECT_TRUE(m.contains(key) && m[key].is_number()) << policy << " " << key;
+      const double v = m.value(key, -1.0);
+      EXPECT_GE(v, 0.0) << policy << " " << key;
+      EXPECT_LT(v, 100.0) << policy << " " << key;
+      if (std::string(metric) == "FDE") {
+        EXPECT_GE(v, previous) << policy << " " << key << " grows with the horizon";
+      }
+      previous = v;
+    }
+  }
+  for (const char* h : {"0.5s", "1s", "2s", "3s", "4s"}) {
+    const std::string at = std::string("@") + h;
+    EXPECT_LE(m.value("ADR" + at, 0.0), m.value("ADE" + at, 0.0) + 1e-9) << policy << at;
+    EXPECT_LE(m.value("FDR" + at, 0.0), m.value("FDE" + at, 0.0) + 1e-9) << policy << at;
+  }
+  EXPECT_GT(doc["summary"]["decisions"].get<int>(), 10) << policy;
+  EXPECT_EQ(doc["scenarios"].size(), doc["summary"]["scenarios"].get<std::size_t>());
+  return doc;
+}
+
+TEST(CliEvalOpen, EveryPolicyGetsEveryHorizonOnTheSameDecisions) {
+  const auto cv = eval_open("cv", tmp("eval-cv"));
+  const auto idm = eval_open("idm", tmp("eval-idm"));
+  const auto& cm = cv["summary"]["metrics"];
+  const auto& im = idm["summary"]["metrics"];
+  // Constant velocity is exact over the first ticks of a steady drive and cannot foresee the
+  // queue braking to a stop at the red light; IDM brakes for it.
+  EXPECT_LT(cm["ADE@0.5s"].get<double>(), 1.0);
+  EXPECT_GT(cm["FDE@4s"].get<double>(), 1.0);
+  EXPECT_EQ(cv["summary"]["failed_decisions"], 0);
+  EXPECT_LT(im["FDE@4s"].get<double>(), cm["FDE@4s"].get<double>()) << "idm stops behind the queue";
+  EXPECT_EQ(idm["summary"]["decisions"], cv["summary"]["decisions"]);
+#ifdef BEVSIM_HAVE_GPT
+  const auto gpt = eval_open("gpt:" + kRoot + "/agent/models/bevgpt-small.pt", tmp("eval-gpt"));
+  EXPECT_EQ(gpt["policy"], "gpt");
+  EXPECT_EQ(gpt["summary"]["decisions"], cv["summary"]["decisions"]);
+  EXPECT_NE(gpt["summary"]["metrics"], cm) << "the model's own decisions, not a copy of cv's";
+#endif
+  // The same decisions: each policy scored the same scenes with the same number of decisions.
+  ASSERT_EQ(idm["scenarios"].size(), cv["scenarios"].size());
+  for (std::size_t i = 0; i < cv["scenarios"].size(); ++i) {
+    EXPECT_EQ(idm["scenarios"][i]["name"], cv["scenarios"][i]["name"]);
+    EXPECT_EQ(idm["scenarios"][i]["ticks"], cv["scenarios"][i]["ticks"]);
+  }
 }
 
 #ifdef BEVSIM_HAVE_GPT
@@ -145,17 +227,42 @@ TEST(CliTrain, ResumeContinuesExactlyAsAnUninterruptedRun) {
   EXPECT_EQ(run_bevsim("train" + common + " --out " + a + ".w --steps 8 --resume", a + ".3.log"), 2);
   EXPECT_NE(bevsim::read_file(a + ".3.log").find("weights-only"), std::string::npos)
       << bevsim::read_file(a + ".3.log");
-  // The model drives: a closed-loop run with it completes (whatever it scores untrained).
+  // The uninterrupted run's curves: one train row for each of the 6 steps, once, with a finite
+  // positive loss.
+  const std::string csv_a = bevsim::read_file(tmp("train-a/model.train.csv"));
+  for (int step = 1; step <= 6; ++step) {
+    const std::string row = "\n" + std::to_string(step) + ",train,";
+    const std::size_t at = csv_a.find(row);
+    ASSERT_NE(at, std::string::npos) << row << " in\n" << csv_a;
+    EXPECT_EQ(csv_a.find(row, at + 1), std::string::npos) << "step " << step << " twice";
+    const double loss = std::stod(csv_a.substr(at + row.size()));
+    EXPECT_TRUE(std::isfinite(loss) && loss > 0.0) << row << loss;
+  }
+  // The checkpoint loads and drives: a closed-loop run with the exported weights completes, ticks
+  // every 0.1 s of its 2 s, and is scored (whatever it scores untrained).
   const std::string run = tmp("gpt-run");
-  EXPECT_EQ(run_bevsim("run " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --duration 2 --policy gpt:" + a +
-                       ".w --out " + run,
-                   run + ".log"),
+  ASSERT_EQ(run_bevsim(
+                "run " + kRoot +
+                    "/scenarios/redlight_queue/redlight_queue.yaml --duration 2 --policy gpt:" + a +
+                    ".w --out " + run,
+                run + ".log"),
             0)
       << bevsim::read_file(run + ".log");
+  const auto result = nlohmann::json::parse(bevsim::read_file(run + "/results.json"));
+  ASSERT_EQ(result["scenarios"].size(), 1u);
+  const auto& s = result["scenarios"][0];
+  EXPECT_EQ(s["status"], "ok") << s.dump();
+  EXPECT_EQ(s["policy"], "gpt");
+  EXPECT_GE(s["ticks"].get<int>(), 19);
+  EXPECT_TRUE(s["metrics"].contains("L2@full") && s["metrics"]["L2@full"].is_number()) << s.dump();
+  EXPECT_EQ(s["counters"].value("policy_failures", 0.0), 0.0)
+      << "every decision came from the model";
   EXPECT_EQ(run_bevsim("run " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --policy gpt:" + tmp("junk.db") +
                        " --out " + run,
                    run + ".bad.log"),
             2);
+  EXPECT_NE(bevsim::read_file(run + ".bad.log").find("junk.db"), std::string::npos)
+      << bevsim::read_file(run + ".bad.log");
 }
 #endif
 

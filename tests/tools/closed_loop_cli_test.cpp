@@ -115,7 +115,7 @@ TEST(Regress, AFailingScenarioExitsTwoAndTheOthersStillReport) {
   fs::create_directories(dir);
   std::ofstream(dir + "/broken.yaml") << "name: broken\nnetwork: " << kRoot
                                       << "/scenarios/highway/highway.net.xml\nduration_s: 2\n"
-                                         "ego:\n  from: A0B0\n  to: no_such_edge\n";
+                                         "ego:\n  from: A0B0\n  to: A0B0\n  type: no_such_type\n";
   std::ofstream(dir + "/suite.yaml") << "name: mixed\nscenarios:\n  - broken.yaml\n  - " << kRoot
                                      << "/scenarios/redlight_queue/redlight_queue.yaml\nduration_s: 3\n";
   const std::string out = tmp("regress-mixed");

@@ -1,12 +1,14 @@
 // Regression comparison, JUnit output and shard merging on hand-made results documents.
 #include <gtest/gtest.h>
 
+#include "tests/support/error_of.hpp"
 #include "tests/support/test_tmp.hpp"
 
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "sim/world/error.hpp"
 #include "tools/regress.hpp"
@@ -25,8 +27,11 @@ nlohmann::json scenario(const std::string& name, int seed, std::map<std::string,
 }
 
 nlohmann::json doc(std::vector<nlohmann::json> scenarios) {
-  return {{"suite", "s"}, {"policy", "idm"}, {"scenarios", scenarios}};
+  return {
+      {"format", "bevsim-results-1"}, {"suite", "s"}, {"policy", "idm"}, {"scenarios", scenarios}};
 }
+
+using bevsim::test::error_of;
 
 TEST(Regress, WorseBeyondToleranceIsARegressionAndNamesIt) {
   const auto base = doc({scenario("a", 1, {{"L2@full", 1.0}, {"CR@full", 0.0}})});
@@ -61,7 +66,95 @@ TEST(Regress, NewMissingAndFailedScenarios) {
   EXPECT_EQ(c.exit_code(), 2);
   const std::string xml = junit_xml(cur, c, "smoke");
   EXPECT_NE(xml.find("<error message=\"boom\""), std::string::npos) << xml;
-  EXPECT_NE(xml.find("tests=\"2\""), std::string::npos);
+  // a, c and the missing b; b and c are failures.
+  EXPECT_NE(xml.find("tests=\"3\" failures=\"2\" errors=\"1\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("in the baseline, missing from the run"), std::string::npos) << xml;
+}
+
+// The gate's rules (tools/regress.hpp): each way a baseline can fail to gate is an error, each
+// gap between baseline and run a finding.
+TEST(RegressGate, ABaselineThatCannotGateIsAnError) {
+  const auto cur = doc({scenario("a", 1, {{"L2@full", 1.0}})});
+  auto with = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json base = cur;
+    edit(base);
+    return error_of([&] { compare_results(base, cur, ToleranceTable{}); });
+  };
+  EXPECT_NE(with([](nlohmann::json& b) {
+              b["scenarios"] = nlohmann::json::array();
+            }).find("baseline: scenarios: the baseline has none"),
+            std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& b) { b.erase("format"); }).find("baseline: format: missing"),
+            std::string::npos);
+  EXPECT_NE(
+      with([](nlohmann::json& b) { b["format"] = "bevsim-results-0"; }).find("baseline: format:"),
+      std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& b) {
+              b["policy"] = "cv";
+            }).find("baseline: policy: the baseline is of policy `cv`"),
+            std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& b) { b["suite"] = "other"; }).find("baseline: suite:"),
+            std::string::npos);
+  const std::string text_metric =
+      with([](nlohmann::json& b) { b["scenarios"][0]["metrics"]["L2@full"] = "1.0"; });
+  EXPECT_NE(
+      text_metric.find(
+          "baseline: scenarios[0]: metrics.L2@full: expected a number, got a string (\"1.0\")"),
+      std::string::npos)
+      << text_metric;
+  EXPECT_NE(with([](nlohmann::json& b) {
+              b["scenarios"][0]["seed"] = "1";
+            }).find("scenarios[0]: seed: expected an integer"),
+            std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& b) {
+              b["scenarios"][0]["status"] = "failed";
+            }).find("status: the baseline holds a failed scenario"),
+            std::string::npos);
+  EXPECT_NE(with([](nlohmann::json& b) {
+              b["scenarios"].push_back(b["scenarios"][0]);
+            }).find("appears twice"),
+            std::string::npos);
+  EXPECT_EQ(with([](nlohmann::json&) {}), "(no error)");
+  EXPECT_EQ(compare_results(cur, cur, ToleranceTable{}).exit_code(), 0);
+}
+
+TEST(RegressGate, GapsBetweenBaselineAndRunAreFindings) {
+  const auto base = doc({scenario("a", 1, {{"L2@full", 1.0}, {"CR@full", 0.0}}),
+                         scenario("b", 1, {{"L2@full", 1.0}})});
+  // b is missing from the run.
+  Comparison c = compare_results(
+      base, doc({scenario("a", 1, {{"L2@full", 1.0}, {"CR@full", 0.0}})}), ToleranceTable{});
+  EXPECT_EQ(c.missing_scenarios, std::vector<std::string>{"b seed=1"});
+  EXPECT_EQ(c.exit_code(), 1);
+  EXPECT_NE(format_comparison(c).find("MISSING scenarios"), std::string::npos);
+  // a's CR@full is missing from the run's results.
+  c = compare_results(
+      base, doc({scenario("a", 1, {{"L2@full", 1.0}}), scenario("b", 1, {{"L2@full", 1.0}})}),
+      ToleranceTable{});
+  EXPECT_EQ(c.missing_metrics, std::vector<std::string>{"a seed=1: CR@full"});
+  EXPECT_EQ(c.exit_code(), 1);
+  // The run has a scenario and a metric that the baseline lacks: findings, unless allowed.
+  const auto grown =
+      doc({scenario("a", 1, {{"L2@full", 1.0}, {"CR@full", 0.0}, {"OR@full", 0.0}}),
+           scenario("b", 1, {{"L2@full", 1.0}}), scenario("c", 1, {{"L2@full", 1.0}})});
+  c = compare_results(base, grown, ToleranceTable{});
+  EXPECT_EQ(c.new_scenarios, std::vector<std::string>{"c seed=1"});
+  EXPECT_EQ(c.new_metrics, std::vector<std::string>{"a seed=1: OR@full"});
+  EXPECT_EQ(c.exit_code(), 1);
+  CompareOptions allow;
+  allow.allow_new = true;
+  c = compare_results(base, grown, ToleranceTable{}, allow);
+  EXPECT_EQ(c.exit_code(), 0);
+  EXPECT_NE(format_comparison(c).find("allowed by --allow-new"), std::string::npos);
+  EXPECT_EQ(junit_xml(grown, c, "s").find("<failure"), std::string::npos);
+  // A metric that is null (not valid) in the baseline is left out, not compared as 0.
+  nlohmann::json null_metric = base;
+  null_metric["scenarios"][0]["metrics"]["CR@full"] = nullptr;
+  c = compare_results(
+      null_metric,
+      doc({scenario("a", 1, {{"L2@full", 1.0}}), scenario("b", 1, {{"L2@full", 1.0}})}),
+      ToleranceTable{});
+  EXPECT_EQ(c.exit_code(), 0);
 }
 
 TEST(Regress, ToleranceFileRulesAndErrors) {
@@ -76,13 +169,32 @@ TEST(Regress, ToleranceFileRulesAndErrors) {
   const Comparison c = compare_results(base, cur, t);
   ASSERT_EQ(c.regressions.size(), 1u);
   EXPECT_EQ(c.regressions[0].metric, "CR@2s");
+  EXPECT_TRUE(c.unused_rules.empty());
   std::ofstream(dir + "/bad.yaml") << "default: {abs: -1}\n";
-  try {
-    load_tolerances(dir + "/bad.yaml");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.yaml:1: default.abs: must be >= 0"), std::string::npos) << e.what();
+  EXPECT_NE(error_of([&] {
+              load_tolerances(dir + "/bad.yaml");
+            }).find("bad.yaml:1: default.abs: must be >= 0"),
+            std::string::npos);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"metrics:\n  \"CR@*\": {better: [a]}\n",
+       ":2: metrics.CR@*.better: expected a string, not a list"},
+      {"metrics:\n  \"CR@*\": {abs: 0}\n  \"CR@*\": {abs: 1}\n", ":3: metrics.CR@*: duplicate key"},
+      {"metrics:\n  \"CR@*\": {abs: .nan}\n",
+       ":2: metrics.CR@*.abs: '.nan' is not a finite number"},
+      {"metrics:\n  \"CR@*\": {tol: 1}\n", ":2: metrics.CR@*.tol: unknown field"},
+      {"metrics: [a]\n", ":1: metrics: expected a mapping"},
+      {"defaults: {abs: 1}\n", ":1: defaults: unknown field"},
+      {"default: {better: sideways}\n", ":1: default.better: must be `higher` or `lower`"},
+  };
+  for (const auto& [text, expected] : bad) {
+    std::ofstream(dir + "/case.yaml") << text;
+    const std::string msg = error_of([&] { load_tolerances(dir + "/case.yaml"); });
+    EXPECT_NE(msg.find(dir + "/case.yaml" + expected), std::string::npos) << text << " -> " << msg;
   }
+  // A rule that matches no metric of the comparison is noted (a typo in a pattern).
+  std::ofstream(dir + "/typo.yaml") << "metrics:\n  \"CR @*\": {abs: 0}\n";
+  EXPECT_EQ(compare_results(base, cur, load_tolerances(dir + "/typo.yaml")).unused_rules,
+            std::vector<std::string>{"CR @*"});
 }
 
 TEST(Merge, ShardsJoinInSuiteOrderAndDuplicatesAreRefused) {
@@ -93,7 +205,22 @@ TEST(Merge, ShardsJoinInSuiteOrderAndDuplicatesAreRefused) {
   EXPECT_EQ(merged["scenarios"][0]["name"], "a");
   EXPECT_EQ(merged["scenarios"][0]["seed"], 1);
   EXPECT_EQ(merged["scenarios"][2]["name"], "b");
-  EXPECT_THROW(merge_results({{"s1.json", s1}, {"again.json", s1}}), Error);
+  EXPECT_NE(error_of([&] {
+              merge_results({{"s1.json", s1}, {"again.json", s1}});
+            }).find("again.json: scenario b seed 1 is also in s1.json"),
+            std::string::npos);
+  auto text_metric = s2;
+  text_metric["scenarios"][0]["metrics"]["L2@full"] = "fast";
+  EXPECT_NE(error_of([&] {
+              merge_results({{"s1.json", s1}, {"s2.json", text_metric}});
+            }).find("s2.json: scenarios[0]: metrics.L2@full: expected a number, got a string"),
+            std::string::npos);
+  auto other_policy = s2;
+  other_policy["policy"] = "cv";
+  EXPECT_NE(error_of([&] {
+              merge_results({{"s1.json", s1}, {"s2.json", other_policy}});
+            }).find("s2.json: policy: `cv` differs from `idm` of s1.json"),
+            std::string::npos);
 }
 
 TEST(Shard, SlicesAreDisjointAndCoverTheSuite) {

@@ -102,22 +102,22 @@ TEST(Report, PaperTableValuesAndBoldCells) {
   EXPECT_EQ(table.rows[7].label, "cv");
 
   const std::string md = bevsim::tools::paper_table_markdown(table);
-  EXPECT_TRUE(has_line(md, "| Metric | Policy | @0.5s | @1s | @2s | @3s | @4s | Average |")) << md;
+  EXPECT_TRUE(has_line(md, "| Metric | Policy | @0.5s | @1s | @2s | @3s | @4s | Average | @full |")) << md;
   // ADE: idm's Average is its own ADE@avg (1.05, not the horizon mean 1.02); cv has no @avg, so
   // its Average is the mean of its five horizons. The tie at @1s makes both bold.
-  EXPECT_TRUE(has_line(md, "| ADE (m) | idm | 0.300 | **0.500** | **0.900** | **1.400** | **2.000** | **1.050** |"))
+  EXPECT_TRUE(has_line(md, "| ADE (m) | idm | 0.300 | **0.500** | **0.900** | **1.400** | **2.000** | **1.050** | — |"))
       << md;
-  EXPECT_TRUE(has_line(md, "| ADE (m) | cv | **0.200** | **0.500** | 1.000 | 1.600 | 2.500 | 1.160 |")) << md;
+  EXPECT_TRUE(has_line(md, "| ADE (m) | cv | **0.200** | **0.500** | 1.000 | 1.600 | 2.500 | 1.160 | — |")) << md;
   // L2: Average = mean over horizons (0.69 and 0.844).
-  EXPECT_TRUE(has_line(md, "| L2 (m) | idm | **0.100** | 0.250 | **0.600** | **1.000** | **1.500** | **0.690** |"))
+  EXPECT_TRUE(has_line(md, "| L2 (m) | idm | **0.100** | 0.250 | **0.600** | **1.000** | **1.500** | **0.690** | **1.750** |"))
       << md;
-  EXPECT_TRUE(has_line(md, "| L2 (m) | cv | 0.120 | **0.200** | 0.700 | 1.200 | 2.000 | 0.844 |")) << md;
-  EXPECT_TRUE(has_line(md, "| CR (share) | idm | **0.000** | **0.000** | 0.500 | 0.500 | **0.500** | 0.300 |")) << md;
-  EXPECT_TRUE(has_line(md, "| CR (share) | cv | **0.000** | **0.000** | **0.000** | **0.000** | **0.500** | **0.100** |"))
+  EXPECT_TRUE(has_line(md, "| L2 (m) | cv | 0.120 | **0.200** | 0.700 | 1.200 | 2.000 | 0.844 | 2.300 |")) << md;
+  EXPECT_TRUE(has_line(md, "| CR (share) | idm | **0.000** | **0.000** | 0.500 | 0.500 | **0.500** | 0.300 | **0.500** |")) << md;
+  EXPECT_TRUE(has_line(md, "| CR (share) | cv | **0.000** | **0.000** | **0.000** | **0.000** | **0.500** | **0.100** | **0.500** |"))
       << md;
-  EXPECT_TRUE(has_line(md, "| OR (share) | idm | **0.000** | **0.000** | **0.000** | **0.500** | **0.500** | **0.200** |"))
+  EXPECT_TRUE(has_line(md, "| OR (share) | idm | **0.000** | **0.000** | **0.000** | **0.500** | **0.500** | **0.200** | **0.500** |"))
       << md;
-  EXPECT_TRUE(has_line(md, "| OR (share) | cv | **0.000** | 0.500 | 0.500 | **0.500** | 1.000 | 0.500 |")) << md;
+  EXPECT_TRUE(has_line(md, "| OR (share) | cv | **0.000** | 0.500 | 0.500 | **0.500** | 1.000 | 0.500 | 1.000 |")) << md;
 }
 
 TEST(Report, MissingMetricIsADashAndNeverBold) {
@@ -125,7 +125,7 @@ TEST(Report, MissingMetricIsADashAndNeverBold) {
   inputs[1].summary.erase("L2@2s");
   const std::string md = bevsim::tools::paper_table_markdown(bevsim::tools::paper_table(inputs));
   // Without all five horizons there is no Average either.
-  EXPECT_TRUE(has_line(md, "| L2 (m) | cv | 0.120 | **0.200** | — | 1.200 | 2.000 | — |")) << md;
+  EXPECT_TRUE(has_line(md, "| L2 (m) | cv | 0.120 | **0.200** | — | 1.200 | 2.000 | — | 2.300 |")) << md;
 }
 
 TEST(Report, SummaryCsvRows) {
@@ -306,7 +306,7 @@ TEST(Report, WritesEveryFileOnFixtures) {
   EXPECT_TRUE(noted);
 
   const std::string md = bevsim::read_file(out + "/report.md");
-  EXPECT_TRUE(has_line(md, "| L2 (m) | cv | 0.120 | **0.200** | 0.700 | 1.200 | 2.000 | 0.844 |"));
+  EXPECT_TRUE(has_line(md, "| L2 (m) | cv | 0.120 | **0.200** | 0.700 | 1.200 | 2.000 | 0.844 | 2.300 |"));
   EXPECT_NE(md.find("| merge | 2 | idm | ok | 62.000 | 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("[picture](plots/scenario-merge-s2.png)"), std::string::npos);
   EXPECT_NE(md.find("| roundabout | 1 | cv | failed: SUMO: ego never departed |"), std::string::npos);

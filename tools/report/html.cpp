@@ -21,6 +21,7 @@ const char* kCss = R"(body{font-family:system-ui,-apple-system,"Segoe UI",Roboto
 h1{font-size:1.6em;margin-bottom:.2em}h2{margin-top:1.6em;border-bottom:1px solid #ddd;padding-bottom:.2em}
 table{border-collapse:collapse;margin:.6em 0;font-size:.92em}
 th,td{border:1px solid #ccc;padding:4px 9px}th{background:#f0f2f5;text-align:left}
+tr.stalls td{background:#fde8e8}
 td.num{text-align:right;font-variant-numeric:tabular-nums}td.best{background:#e7f5e7}
 tr.group-start td{border-top:2px solid #888}
 .note{color:#555;font-size:.9em;max-width:900px}.status-failed{color:#b00020;font-weight:600}
@@ -93,6 +94,18 @@ std::string html(const std::vector<ReportInput>& inputs, const PaperTable& table
       h << (i ? ", " : "") << table.metrics_without_data[i];
     h << "; those rows are left out.</p>\n";
   }
+
+  const DrivingRecord record = driving_record(inputs);
+  h << "<h2 id=\"record\">Driving record</h2>\n<table id=\"record-table\">\n<thead><tr><th>Policy</th>";
+  for (const std::string& c : record.columns) h << "<th>" << markup_escape(c) << "</th>";
+  h << "</tr></thead>\n<tbody>\n";
+  for (std::size_t i = 0; i < record.rows.size(); ++i) {
+    h << "<tr" << (record.stalls[i] ? " class=\"stalls\"" : "") << "><td>" << markup_escape(record.rows[i][0])
+      << (record.stalls[i] ? " <b>(stalls)</b>" : "") << "</td>";
+    for (std::size_t c = 1; c < record.rows[i].size(); ++c) h << "<td class=\"num\">" << record.rows[i][c] << "</td>";
+    h << "</tr>\n";
+  }
+  h << "</tbody>\n</table>\n<p class=\"note\">" << markup_escape(kDrivingRecordNote) << "</p>\n";
 
   if (!plots.empty()) {
     h << "<h2 id=\"plots\">Metrics versus horizon</h2>\n<div class=\"plots\">\n";

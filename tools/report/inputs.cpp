@@ -57,37 +57,21 @@ std::map<std::string, double> summary_metrics(const json& doc, const std::string
 }
 
 ReportInput load_report_input(const std::string& results_path) {
-  const json doc = parse_json_file(results_path, "results file");
+  const json doc = read_json_file(results_path, "results file");
   ReportInput in;
   in.results_path = results_path;
-  if (!doc.is_object()) throw Error(results_path + ": not a bevsim results document (expected a JSON object)");
-  if (doc.contains("format")) {
-    const json& f = doc.at("format");
-    if (!f.is_string() || f.get<std::string>().rfind("bevsim-", 0) != 0)
-      throw Error(results_path + ": format: expected \"bevsim-results-1\", got " + f.dump());
-  }
-  if (!doc.contains("scenarios") || !doc.at("scenarios").is_array())
-    throw Error(results_path + ": scenarios: missing or not a list; not a bevsim results file");
-  for (const char* key : {"policy", "suite"})
-    if (doc.contains(key) && !doc.at(key).is_string())
-      throw Error(results_path + ": " + key + ": expected a string");
-  in.policy = doc.value("policy", "");
-  in.suite = doc.value("suite", "");
-  const json& scenarios = doc.at("scenarios");
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    try {
-      if (!scenarios[i].is_object()) throw Error("expected an object");
-      in.scenarios.push_back(scenario_result_from_json(scenarios[i]));
-    } catch (const Error& e) {
-      throw Error(results_path + ": scenarios[" + std::to_string(i) + "]: " + e.what());
-    }
-  }
+  // The same checks as every reader of results.json: format, types of every field (a metric that
+  // is a string is an error, never dropped), no (name, seed) twice.
+  ResultsDocument parsed = results_from_json(doc, results_path);
+  in.policy = parsed.policy;
+  in.suite = parsed.suite;
+  in.scenarios = std::move(parsed.scenarios);
   if (in.policy.empty()) in.policy = in.scenarios.empty() || in.scenarios[0].policy.empty() ? "unknown" : in.scenarios[0].policy;
   in.summary = summary_metrics(doc, results_path);
   const std::string run_path = (fs::path(results_path).parent_path() / "run.json").string();
   std::error_code ec;
   if (fs::exists(run_path, ec)) {
-    in.provenance = parse_json_file(run_path, "run.json");
+    in.provenance = read_json_file(run_path, "run.json");
     if (!in.provenance.is_object()) throw Error(run_path + ": expected a JSON object");
   }
   in.label = in.policy;
@@ -113,25 +97,32 @@ std::vector<std::string> unique_labels(const std::vector<ReportInput>& inputs) {
 }
 
 std::optional<TrajectoryTrace> load_trajectory(const std::string& results_path, const std::string& name, int seed) {
+  // A name that is not a plain file name (eval-open's "scenario:ego", or a hostile "../x") has no
+  // trace: never read outside the results folder.
+  if (!file_name_problem(name).empty()) return std::nullopt;
   const std::string path = trace_path(results_path, name, seed);
   std::error_code ec;
   if (!fs::exists(path, ec)) return std::nullopt;
-  const json j = parse_json_file(path, "trajectory file");
+  const json j = read_json_file(path, "trajectory file");
   if (!j.is_object()) throw Error(path + ": expected a JSON object");
   TrajectoryTrace t;
+  auto text = [&](const char* key, const std::string& fallback) {
+    if (!j.contains(key)) return fallback;
+    if (!j.at(key).is_string())
+      throw Error(path + ": " + key + ": expected a string, got " + j.at(key).dump());
+    return j.at(key).get<std::string>();
+  };
+  t.name = text("name", name);
+  t.policy = text("policy", "");
+  t.scenario_file = text("scenario_file", "");
+  t.seed = seed;
+  if (j.contains("seed")) {
+    if (!j.at("seed").is_number_integer())
+      throw Error(path + ": seed: expected an integer, got " + j.at("seed").dump());
+    t.seed = j.at("seed").get<int>();
+  }
   try {
-    t.name = j.value("name", name);
-    t.seed = j.value("seed", seed);
-    t.policy = j.value("policy", "");
-    t.scenario_file = j.value("scenario_file", "");
-    if (j.contains("events")) {
-      if (!j.at("events").is_array()) throw Error("events: expected a list");
-      for (const json& e : j.at("events"))
-        t.events.push_back({e.value("type", ""), e.value("t", 0.0), e.value("actor", ""), e.value("detail", ""),
-                            e.value("x", 0.0), e.value("y", 0.0)});
-    }
-  } catch (const json::exception& e) {
-    throw Error(path + ": " + e.what());
+    if (j.contains("events")) t.events = events_from_json(j.at("events"));
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());
   }

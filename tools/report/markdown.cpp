@@ -27,6 +27,18 @@ std::string markdown(const std::vector<ReportInput>& inputs, const PaperTable& t
       md << (i ? ", " : "") << table.metrics_without_data[i];
     md << "; those rows are left out.\n\n";
   }
+  const DrivingRecord record = driving_record(inputs);
+  md << "## Driving record\n\n| Policy |";
+  for (const std::string& c : record.columns) md << " " << c << " |";
+  md << "\n|---|";
+  for (std::size_t c = 0; c < record.columns.size(); ++c) md << "---:|";
+  md << "\n";
+  for (std::size_t i = 0; i < record.rows.size(); ++i) {
+    md << "| " << md_escape(record.rows[i][0]) << (record.stalls[i] ? " **(stalls)**" : "") << " |";
+    for (std::size_t c = 1; c < record.rows[i].size(); ++c) md << " " << record.rows[i][c] << " |";
+    md << "\n";
+  }
+  md << "\n" << kDrivingRecordNote << "\n\n";
   if (!plots.empty()) {
     md << "## Metrics versus horizon\n\n";
     for (const Plot& p : plots) md << "![" << p.metric << " versus horizon](" << p.file << ")\n";

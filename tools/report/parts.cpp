@@ -62,7 +62,8 @@ std::string unit_label(const std::string& metric) {
 }
 
 std::string column_title(std::size_t c) {
-  if (c == kPaperHorizonsS.size()) return "Average";
+  if (c == kPaperAverageColumn) return "Average";
+  if (c == kPaperFullColumn) return "@full";
   char buf[16];
   std::snprintf(buf, sizeof buf, "@%gs", kPaperHorizonsS[c]);
   return buf;
@@ -174,10 +175,45 @@ std::string suites_text(const std::vector<ReportInput>& inputs) {
   return out;
 }
 
+DrivingRecord driving_record(const std::vector<ReportInput>& inputs) {
+  static const std::pair<const char*, const char*> keys[] = {
+      {"progress@full", "progress (m)"},
+      {"planner_ok_share@full", "planner ok"},
+      {"planner_soft_share@full", "soft"},
+      {"planner_stretched_share@full", "stretched"},
+      {"planner_infeasible_share@full", "infeasible"},
+      {"policy_failure_share@full", "policy failed"},
+      {"brake_run_max@full", "longest braking (s)"},
+      {"CR@full", "CR@full"},
+      {"ORda@full", "ORda@full"},
+  };
+  DrivingRecord record;
+  for (const auto& [key, title] : keys) record.columns.push_back(title);
+  for (const ReportInput& in : inputs) {
+    std::vector<std::string> row = {in.label};
+    for (const auto& [key, title] : keys) {
+      const auto it = in.summary.find(key);
+      row.push_back(it == in.summary.end() ? "—" : format_value(it->second));
+    }
+    const auto brake = in.summary.find("brake_run_max@full");
+    record.stalls.push_back(brake != in.summary.end() && brake->second >= kStallBrakeRunS);
+    record.rows.push_back(std::move(row));
+  }
+  return record;
+}
+
+const char* const kDrivingRecordNote =
+    "Suite means over scenarios. The planner columns are shares of the policy's decisions by the "
+    "planner's outcome (ok: met as asked; soft, stretched: fallbacks that still follow the "
+    "waypoints; infeasible and policy failed: the ego brakes instead). Longest braking is the "
+    "longest run of consecutive braking decisions; 3 s or more is marked as a stall. Log replay "
+    "(expert) makes no decisions and has no planner record.";
+
 const char* const kTableNote =
     "Suite means over scenarios; lower is better for every row, and the best value of each column "
     "within a metric is in bold. Average is the metric's `@avg` value where the results have one "
-    "(open loop), else the mean of the five horizons. ADE/FDE/FDR/ADR are open-loop (`bevsim "
+    "(open loop), else the mean of the five horizons; @full is the whole scenario (closed loop). "
+    "ADE/FDE/FDR/ADR are open-loop (`bevsim "
     "eval-open`), L2/CR/OR closed-loop (`bevsim run`); CR and OR are shares of scenes.";
 
 }  // namespace bevsim::tools::report_detail

@@ -64,6 +64,18 @@ struct Plot {
   std::string metric, file, png;
 };
 
+// The driving record: per input, how far it got and how its decisions went through the planner,
+// so that a policy that stalls (brakes for seconds on end, or covers little ground) shows at a
+// glance. Rows are inputs; cells are formatted text ("—" when the input lacks the metric).
+struct DrivingRecord {
+  std::vector<std::string> columns;  // titles
+  std::vector<std::vector<std::string>> rows;  // one per input: label, then one cell per column
+  std::vector<bool> stalls;  // per input: brake_run_max >= kStallBrakeRunS
+};
+inline constexpr double kStallBrakeRunS = 3.0;  // s of consecutive braking that counts as a stall
+DrivingRecord driving_record(const std::vector<ReportInput>& inputs);
+extern const char* const kDrivingRecordNote;
+
 std::string join_labels(const std::vector<ReportInput>& inputs);
 std::string suites_text(const std::vector<ReportInput>& inputs);
 extern const char* const kTableNote;

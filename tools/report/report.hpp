@@ -70,7 +70,12 @@ std::optional<TrajectoryTrace> load_trajectory(const std::string& results_path, 
 // Row metrics in the paper's order (open loop, then closed loop) and the column horizons (s).
 inline const std::array<const char*, 7> kPaperMetrics = {"ADE", "FDE", "FDR", "ADR", "L2", "CR", "OR"};
 inline constexpr std::array<double, 5> kPaperHorizonsS = {0.5, 1.0, 2.0, 3.0, 4.0};
-inline constexpr std::size_t kPaperColumns = kPaperHorizonsS.size() + 1;  // + Average
+// The columns: one per horizon, then Average (the metric's @avg, or the mean of the horizons),
+// then @full (the whole scenario; closed-loop metrics only), so that what happens after 4 s (a
+// collision at 9 s) shows in the table too.
+inline constexpr std::size_t kPaperAverageColumn = kPaperHorizonsS.size();
+inline constexpr std::size_t kPaperFullColumn = kPaperHorizonsS.size() + 1;
+inline constexpr std::size_t kPaperColumns = kPaperHorizonsS.size() + 2;
 
 struct PaperCell {
   std::optional<double> value;  // empty: the input has no such metric
@@ -80,7 +85,7 @@ struct PaperCell {
 struct PaperRow {
   std::string metric;  // "ADE", ...
   std::string label;   // the input's label
-  std::array<PaperCell, kPaperColumns> cells;  // @0.5s, @1s, @2s, @3s, @4s, Average
+  std::array<PaperCell, kPaperColumns> cells;  // @0.5s, @1s, @2s, @3s, @4s, Average, @full
 };
 
 struct PaperTable {

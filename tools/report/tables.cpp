@@ -48,10 +48,14 @@ PaperTable paper_table(const std::vector<ReportInput>& inputs) {
       }
       const std::string avg_key = std::string(metric) + "@avg";  // metric_average_key() is open-loop only
       if (const auto it = in.summary.find(avg_key); it != in.summary.end()) {
-        row.cells.back().value = it->second;
+        row.cells[kPaperAverageColumn].value = it->second;
         any = true;
       } else if (all) {
-        row.cells.back().value = sum / kPaperHorizonsS.size();
+        row.cells[kPaperAverageColumn].value = sum / kPaperHorizonsS.size();
+      }
+      if (const auto it = in.summary.find(std::string(metric) + "@full"); it != in.summary.end()) {
+        row.cells[kPaperFullColumn].value = it->second;
+        any = true;
       }
       rows.push_back(row);
     }

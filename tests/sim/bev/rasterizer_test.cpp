@@ -1,13 +1,16 @@
 // Golden tests of the BEV raster conventions (orientation, channels, intensities), signals,
 // culling, determinism and the picture helpers, on hand-built fixtures.
 #include "sim/bev/rasterizer.hpp"
+#include "sim/bev/kernels.hpp"
 #include "tests/support/demo_intersection.hpp"
 
 #include <gtest/gtest.h>
 
 #include "tests/support/test_tmp.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -432,6 +435,216 @@ TEST(BevExperience, EnvDependsOnlyOnThePose) {
   EXPECT_FALSE(same_bytes(at_planned, r.env(scene.frame.ego.pose)));
 }
 
+// ---- tiles (the default static layer) against polygons (the reference) ----
+
+BevConfig with_env_source(BevEnvSource source) {
+  BevConfig cfg;
+  cfg.env_source = source;
+  return cfg;
+}
+
+// How a tiles raster differs from the polygons raster of the same pose, over ch0.
+struct EnvDiff {
+  int pixels = 0;
+  int equal = 0;           // bit for bit
+  int within_level = 0;    // within 1 / 250 + rounding
+  float worst = 0.0f;      // largest |difference|
+  int interior = 0;        // pixels whose 3x3 neighbourhood is uniform in the reference
+  int interior_equal = 0;  // ... and that the tiles give exactly
+};
+
+EnvDiff env_diff(const Bev& tiles, const Bev& polygons) {
+  EnvDiff d;
+  for (int v = 0; v < kH; ++v)
+    for (int u = 0; u < kW; ++u) {
+      const float a = tiles.at(Bev::kRoad, v, u), b = polygons.at(Bev::kRoad, v, u);
+      ++d.pixels;
+      d.equal += a == b;
+      d.within_level += std::abs(a - b) <= 1.01f / kBevLevels;
+      d.worst = std::max(d.worst, std::abs(a - b));
+      if (u == 0 || v == 0 || u + 1 == kW || v + 1 == kH) continue;
+      bool uniform = true;
+      for (int dv = -1; dv <= 1; ++dv)
+        for (int du = -1; du <= 1; ++du) uniform &= polygons.at(Bev::kRoad, v + dv, u + du) == b;
+      d.interior += uniform;
+      d.interior_equal += uniform && a == b;
+    }
+  return d;
+}
+
+TEST(BevTiles, MatchThePolygonsWithinTheDocumentedTolerance) {
+  // The tolerance documented in rasterizer.hpp ("Tiles"), at 60 poses over the demo
+  // intersection (junction, approaches, any heading): at least 86% of the pixels equal bit for
+  // bit (80% in every frame), the interiors (3x3 uniform in the reference) at least 99.99%, and
+  // no pixel off by more than one element's intensity (0.8). Measured when written: 88.5%
+  // (worst frame 82.9%), interiors 99.997%, worst 0.736.
+  const BevDemoScene scene = make_demo_intersection();
+  BevRasterizer tiles(scene.map), polygons(scene.map, with_env_source(BevEnvSource::polygons));
+  ASSERT_TRUE(tiles.uses_tiles());
+  ASSERT_FALSE(polygons.uses_tiles());
+  EnvDiff total;
+  double worst_frame_equal = 1.0;
+  for (int k = 0; k < 60; ++k) {
+    const Pose pose{500.0 + 60.0 * std::sin(1.3 * k), 300.0 + 60.0 * std::cos(0.7 * k), 0.37 * k};
+    const EnvDiff d = env_diff(tiles.env(pose), polygons.env(pose));
+    EXPECT_EQ(tiles.last_stats().map_elements_drawn, polygons.last_stats().map_elements_drawn);
+    total.pixels += d.pixels;
+    total.equal += d.equal;
+    total.within_level += d.within_level;
+    total.interior += d.interior;
+    total.interior_equal += d.interior_equal;
+    total.worst = std::max(total.worst, d.worst);
+    worst_frame_equal = std::min(worst_frame_equal, d.equal / static_cast<double>(d.pixels));
+  }
+  const double equal = total.equal / static_cast<double>(total.pixels);
+  const double interior = total.interior_equal / static_cast<double>(total.interior);
+  EXPECT_GE(equal, 0.86);
+  EXPECT_GE(worst_frame_equal, 0.80);
+  EXPECT_GE(interior, 0.9999);
+  EXPECT_LE(total.worst, 0.8f + 1e-6f);
+}
+
+TEST(BevTiles, OnThePixelGridTheyAreThePolygonsBitForBit) {
+  // With the ego's centre on a pixel centre of the world grid and the view facing east, every
+  // view pixel is a tile pixel, and the tiles (drawn with their margin, cut, stitched in the
+  // mosaic) must give the polygons' picture exactly: a seam or an off-by-one between tiles
+  // would show here. At poses whose views straddle tile corners (tiles are 64 m at 0.5 m/px;
+  // x / ps - 0.5 and -y / ps - 0.5 are whole numbers). Other headings differ at edges even
+  // on the grid: OpenCV's anti-aliasing is not rotation-invariant (at yaw pi up to 0.23).
+  const BevDemoScene scene = make_demo_intersection();
+  BevRasterizer tiles(scene.map), polygons(scene.map, with_env_source(BevEnvSource::polygons));
+  for (const Pose& pose :
+       {Pose{512.25, 287.75, 0.0}, Pose{448.25, 319.75, 0.0}, Pose{470.75, 300.25, 0.0}}) {
+    const Bev a = tiles.env(pose), b = polygons.env(pose);
+    // OpenCV clips at the view's own border in the reference, so its outermost pixels may
+    // differ; everything inside is the same drawing.
+    int inner_differ = 0;
+    for (int v = 2; v + 2 < kH; ++v)
+      for (int u = 2; u + 2 < kW; ++u)
+        inner_differ += a.at(Bev::kRoad, v, u) != b.at(Bev::kRoad, v, u);
+    EXPECT_EQ(inner_differ, 0) << "at " << pose.x << ", " << pose.y;
+  }
+}
+
+TEST(BevTiles, RenderEachTileOnceAndShareItWithCopies) {
+  const BevDemoScene scene = make_demo_intersection();
+  BevRasterizer r(scene.map);
+  const Pose start = scene.frame.ego.pose;
+  const Bev first = r.env(start);
+  EXPECT_GT(r.last_stats().tiles_rendered, 0);
+  EXPECT_LE(r.last_stats().tiles_rendered, 16);
+  r.env(Pose{start.x + 1.5, start.y, start.yaw + 0.02});  // a tick later: nothing new
+  EXPECT_EQ(r.last_stats().tiles_rendered, 0);
+  // A copy shares the cache: far away it renders what it newly reaches, and the original then
+  // finds those tiles cached.
+  BevRasterizer copy = r;
+  const Pose north{495.2, 345.0, -M_PI / 2};
+  copy.env(north);
+  const int rendered = copy.last_stats().tiles_rendered;
+  r.env(north);
+  EXPECT_EQ(r.last_stats().tiles_rendered, 0) << rendered;
+  // Whoever rendered a tile, the picture is the same.
+  BevRasterizer fresh(scene.map);
+  EXPECT_TRUE(same_bytes(fresh.env(start), first));
+  EXPECT_TRUE(same_bytes(r.env(start), first));
+}
+
+TEST(BevTiles, HoldTheirAccuracyFarFromTheOrigin) {
+  // UTM-like coordinates (SUMO networks keep an offset when asked): the tolerance still holds.
+  const BevDemoScene scene = make_demo_intersection();
+  const Vec2 offset(512000.0, 5403000.0);
+  RoadMap far = scene.map;
+  for (Lane& lane : far.lanes) {
+    for (Vec2& p : lane.centreline) p += offset;
+    lane.left_boundary.clear();
+    lane.right_boundary.clear();
+    lane.polygon.clear();
+  }
+  for (Junction& j : far.junctions)
+    for (Vec2& p : j.polygon) p += offset;
+  for (Crosswalk& cw : far.crosswalks)
+    for (Vec2& p : cw.centreline) p += offset;
+  far.finalize();
+  BevRasterizer tiles(far), polygons(far, with_env_source(BevEnvSource::polygons));
+  BevRasterizer near_origin(scene.map, with_env_source(BevEnvSource::polygons));
+  for (int k = 0; k < 6; ++k) {
+    const Pose pose{offset.x() + 500.0 + 9.0 * k, offset.y() + 300.0 - 5.0 * k, 0.9 * k};
+    const EnvDiff d = env_diff(tiles.env(pose), polygons.env(pose));
+    EXPECT_GE(d.equal, 0.80 * d.pixels) << k;
+    EXPECT_GE(d.interior_equal, 0.999 * d.interior) << k;
+    // And the reference itself is the same picture as near the origin, to a level.
+    const Pose local{pose.x - offset.x(), pose.y - offset.y(), pose.yaw};
+    const EnvDiff ref = env_diff(polygons.env(pose), near_origin.env(local));
+    EXPECT_GE(ref.within_level, ref.pixels - 50) << k;
+  }
+}
+
+TEST(BevTiles, LevelsConvertToTheirExactValues) {
+  // The SIMD conversion (an FMA-corrected product) and the scalar one (through double) give
+  // bev_level_value for every level, at every length (vector bodies and tails).
+  std::vector<std::uint8_t> levels(256 + 37);
+  for (std::size_t i = 0; i < levels.size(); ++i) levels[i] = static_cast<std::uint8_t>(i * 7 + 3);
+  for (int q = 0; q < 256; ++q) levels[q] = static_cast<std::uint8_t>(q);
+  for (std::size_t n : {std::size_t{1}, std::size_t{7}, std::size_t{8}, std::size_t{15},
+                        std::size_t{16}, std::size_t{17}, levels.size()}) {
+    std::vector<float> values(n);
+    bev_detail::levels_to_values(levels.data(), values.data(), n);
+    for (std::size_t i = 0; i < n; ++i)
+      ASSERT_EQ(values[i], static_cast<float>(levels[i]) / 250.0f) << "level " << int(levels[i]);
+  }
+}
+
+TEST(BevTiles, EverySimdVersionGivesTheGoldenBytes) {
+  // FNV-1a of full rasters of the demo intersection at a dozen poses (with this platform's
+  // OpenCV 4.6 drawing the tiles and glibc's sin and cos). The kernels pick AVX-512,
+  // AVX2 or scalar code at run time; $BEVSIM_BEV_SIMD caps that (ctest runs this test under each,
+  // see tests/CMakeLists.txt), and all of them must give these bytes. A change that moves a
+  // pixel on purpose updates the golden value.
+  const BevDemoScene scene = make_demo_intersection(3, 160, 1);
+  BevRasterizer r(scene.map);
+  std::uint64_t hash = 1469598103934665603ull;
+  Frame f = scene.frame;
+  Bev bev;
+  for (int k = 0; k < 12; ++k) {
+    f.ego.pose = Pose{480.0 + 7.0 * k, 300.0 + 13.0 * std::sin(k), 0.41 * k};
+    r.full(f, f.ego.pose, bev);
+    const auto* bytes = reinterpret_cast<const unsigned char*>(bev.data.data());
+    for (std::size_t i = 0; i < bev.data.size() * sizeof(float); ++i)
+      hash = (hash ^ bytes[i]) * 1099511628211ull;
+  }
+  const char* simd = std::getenv("BEVSIM_BEV_SIMD");
+  std::printf("golden hash %016llx (BEVSIM_BEV_SIMD=%s)\n", static_cast<unsigned long long>(hash),
+              simd ? simd : "");
+  EXPECT_EQ(hash, 0x8f62c744e34ca9e5ull);
+}
+
+// ---- the dynamic layer's anti-aliasing ----
+
+TEST(BevDyn, EdgeProfileIsTheDocumentedRamp) {
+  // A wide vehicle whose left side sits at sub-pixel offsets: along a column, the pixel whose
+  // centre is d px outside the side holds clamp(1.15 - d, 0, 1) of the vehicle's level (to one
+  // level and the 8-bit rounding), the interior exactly 1.0.
+  BevRasterizer r(RoadMap{});
+  for (int k = 0; k < 8; ++k) {
+    const double frac = k / 8.0;
+    const Pose ego{0.0, 0.0, 0.0};
+    Frame f = frame_with_ego(ego);
+    f.ego.width = 0.5;  // keep the ego's own footprint away from the column below
+    // 20 m long (40 px), 6 m wide: its left side at y = 3 + 0.5 frac m, i.e. v = 106 - frac.
+    f.actors.push_back(make_actor("wide", ActorKind::vehicle, {30.0, 0.5 * frac, 0.0}, 20.0, 6.0));
+    const Bev bev = r.dyn(f);
+    const int u = 116;  // 30 m ahead, the vehicle's middle
+    const double side_v = 106.0 - frac;
+    for (int v = 100; v <= 110; ++v) {
+      const double outside = side_v - v;  // > 0 above the side, outside the vehicle
+      const double expected = std::clamp(1.15 - outside, 0.0, 1.0);
+      EXPECT_NEAR(bev.at(Bev::kActors, v, u), expected, 1.5 / 250.0 + 1.0 / 256.0)
+          << "frac " << frac << " v " << v;
+    }
+    EXPECT_EQ(bev.at(Bev::kActors, 112, u), 1.0f);
+  }
+}
+
 // ---- input checks ----
 
 TEST(BevConfigTest, DefaultsAreValidAndBadFieldsAreNamed) {
@@ -535,23 +748,113 @@ TEST(BevPicture, WritePngRoundTripsAndNamesTheBadPath) {
 }
 
 // Writes pictures of the demo intersection for people to look at: to $BEVSIM_BEV_PNG_DIR when
-// set (e.g. /tmp), else to the test temp folder.
+// set (e.g. /tmp), else to the test temp folder. Each written PNG is read back and checked: its
+// size, that it holds the picture's exact pixels, and that the colours sit where the raster's
+// classes are (the ego in magenta at (0.25 W, 0.5 H), vehicles blue, pedestrians orange, signal
+// stretches tinted; the env picture grey only), with the ego's left up.
 TEST(BevPicture, DemoIntersectionPictures) {
   const char* env_dir = std::getenv("BEVSIM_BEV_PNG_DIR");
   const std::string dir = env_dir ? env_dir : tmp_dir();
   const BevDemoScene scene = make_demo_intersection();
   ASSERT_GE(scene.frame.actors.size(), 50u);
   BevRasterizer r(scene.map);
-  write_png(dir + "/bev-demo-full.png", to_rgb(r.full(scene.frame), r.config(), 3));
-  write_png(dir + "/bev-demo-env.png", to_rgb(r.env(scene.frame.ego.pose), r.config(), 3));
-  // From the junction centre facing north-east, and from the north approach facing south.
+  const BevConfig& c = r.config();
+  constexpr int kScale = 3;
+  // Writes the picture of `bev`, reads the file back and checks that nothing was lost.
+  auto written = [&](const std::string& name, const Bev& bev) {
+    const cv::Mat rgb = to_rgb(bev, c, kScale);
+    write_png(dir + "/" + name, rgb);
+    const cv::Mat back = cv::imread(dir + "/" + name, cv::IMREAD_UNCHANGED);
+    EXPECT_EQ(back.cols, kW * kScale) << name;
+    EXPECT_EQ(back.rows, kH * kScale) << name;
+    EXPECT_EQ(back.type(), CV_8UC3) << name;
+    EXPECT_EQ(cv::norm(back, rgb, cv::NORM_INF), 0.0) << name << ": PNG is lossless";
+    return back;
+  };
+  // The picture pixel at the centre of raster pixel (u, v).
+  auto px = [&](const cv::Mat& img, int u, int v) {
+    return img.at<cv::Vec3b>(v * kScale + 1, u * kScale + 1);
+  };
+  auto is_grey = [](const cv::Vec3b& p) { return p[0] == p[1] && p[1] == p[2]; };
+  // Whether channel `ch` is the same in the 3x3 neighbourhood: an element's interior, whose
+  // colour is its class's alone (edges blend with their neighbours).
+  auto interior = [](const Bev& bev, int ch, int u, int v) {
+    for (int dv = -1; dv <= 1; ++dv)
+      for (int du = -1; du <= 1; ++du)
+        if (bev.at(ch, v + dv, u + du) != bev.at(ch, v, u)) return false;
+    return true;
+  };
+  const int ego_u = kW / 4, ego_v = kH / 2;
+  const cv::Vec3b magenta(255, 0, 255);  // BGR
+
+  const Bev full = r.full(scene.frame);
+  const cv::Mat full_png = written("bev-demo-full.png", full);
+  EXPECT_EQ(px(full_png, ego_u, ego_v), magenta);
+  // Every raster pixel whose class is plain (interior, full intensity) shows its class colour.
+  int ego_px = 0, vehicle_px = 0, vulnerable_px = 0, red_px = 0, green_px = 0;
+  for (int v = 1; v + 1 < kH; ++v)
+    for (int u = 1; u + 1 < kW; ++u) {
+      const float a = full.at(Bev::kActors, v, u), s = full.at(Bev::kSignals, v, u);
+      if (!interior(full, Bev::kActors, u, v) || !interior(full, Bev::kSignals, u, v)) continue;
+      const cv::Vec3b p = px(full_png, u, v);
+      if (a == c.ego) {
+        ++ego_px;
+        EXPECT_EQ(p, magenta) << u << "," << v;
+      } else if (a == c.vehicle) {
+        ++vehicle_px;
+        EXPECT_EQ(p, cv::Vec3b(255, 150, 40)) << "vehicle blue at " << u << "," << v;
+      } else if (a == c.vulnerable) {
+        ++vulnerable_px;
+        EXPECT_EQ(p, cv::Vec3b(0, 150, 255)) << "pedestrian orange at " << u << "," << v;
+      } else if (a == 0.0f && s == c.red) {
+        ++red_px;
+        EXPECT_GT(p[2], p[0] + 60) << "red tint at " << u << "," << v;
+      } else if (a == 0.0f && s == c.green) {
+        ++green_px;
+        EXPECT_GT(p[1], p[2] + 60) << "green tint at " << u << "," << v;
+      } else if (a == 0.0f && s == 0.0f) {
+        EXPECT_TRUE(is_grey(p)) << "road only at " << u << "," << v;
+      }
+    }
+  // The ego's footprint interior (4.8 x 1.9 m at 0.5 m/px is 36 px, its interior less), and some
+  // of every class.
+  EXPECT_GT(ego_px, 8);
+  EXPECT_LT(ego_px, 40);
+  EXPECT_GT(vehicle_px, 100);
+  EXPECT_GT(vulnerable_px, 0);
+  EXPECT_GT(red_px, 0);
+  EXPECT_GT(green_px, 0);
+  // The ego is 25 m before its stop line, in the middle lane: its lane's green stretch (the last
+  // 20 m) is ahead of it, and the left-turn lane's yellow one on its left, which is up.
+  int yellow_up = 0, yellow_down = 0, green_ahead = 0, green_behind = 0;
+  for (int u = 0; u < kW; ++u)
+    for (int dv = -12; dv <= 12; ++dv) {
+      const float s = full.at(Bev::kSignals, ego_v + dv, u);
+      if (s == c.yellow && u > ego_u) (dv < 0 ? yellow_up : yellow_down) += 1;
+      if (s == c.green && std::abs(dv) <= 2) (u > ego_u ? green_ahead : green_behind) += 1;
+    }
+  EXPECT_GT(yellow_up, 0);
+  EXPECT_EQ(yellow_down, 0);
+  EXPECT_GT(green_ahead, 0);
+  EXPECT_EQ(green_behind, 0);
+
+  // The env picture has the road only: every pixel grey, no ego.
+  const cv::Mat env_png = written("bev-demo-env.png", r.env(scene.frame.ego.pose));
+  int coloured = 0;
+  for (int v = 0; v < env_png.rows; ++v)
+    for (int u = 0; u < env_png.cols; ++u) coloured += !is_grey(env_png.at<cv::Vec3b>(v, u));
+  EXPECT_EQ(coloured, 0);
+
+  // From the junction centre facing north-east, and from the north approach facing south: the ego
+  // stays at its pixel, and the road under it is drivable.
   Frame centre = scene.frame;
   centre.ego.pose = Pose{500.0, 300.0, M_PI / 4};
-  write_png(dir + "/bev-demo-centre.png", to_rgb(r.full(centre), r.config(), 3));
+  EXPECT_EQ(px(written("bev-demo-centre.png", r.full(centre)), ego_u, ego_v), magenta);
   Frame north = scene.frame;
   north.ego.pose = Pose{495.2, 345.0, -M_PI / 2};
-  write_png(dir + "/bev-demo-north.png", to_rgb(r.full(north), r.config(), 3));
-  EXPECT_TRUE(std::filesystem::exists(dir + "/bev-demo-full.png"));
+  const Bev north_bev = r.full(north);
+  EXPECT_EQ(px(written("bev-demo-north.png", north_bev), ego_u, ego_v), magenta);
+  EXPECT_GE(north_bev.at(Bev::kRoad, ego_v, ego_u), c.drivable);
 }
 
 }  // namespace

@@ -2,11 +2,13 @@
 // files that are not (this version of) a bevsim log.
 #include <gtest/gtest.h>
 
-#include "tests/support/test_tmp.hpp"
 #include <signal.h>
 #include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "tests/support/error_of.hpp"
+#include "tests/support/log_edit.hpp"
+#include "tests/support/test_tmp.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -168,25 +170,8 @@ std::int64_t count_rows(const std::string& path, const std::string& table) {
   return n;
 }
 
-void exec_sql(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK)
-      << sqlite3_errmsg(db);
-  sqlite3_close(db);
-}
-
-// Runs `f` and returns the bevsim::Error message it throws ("" and a failure if none).
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a bevsim::Error";
-  return "";
-}
+using bevsim::test::error_of;
+using bevsim::test::exec_sql;
 
 TEST(Log, RoundTripIsBitExactForEveryEgoView) {
   const std::string path = fresh_path("round_trip");
@@ -511,6 +496,92 @@ TEST(Log, RefusesAnotherFormatVersion) {
   EXPECT_NE(msg.find("format version 999"), std::string::npos) << msg;
   EXPECT_NE(msg.find(path), std::string::npos) << msg;
   EXPECT_NE(error_of([&] { LogWriter::open(path); }).find("format version 999"), std::string::npos);
+}
+
+// ---- types: STRICT tables on write, type checks on read ------------------------------------
+
+// The result code of running `sql` on `path` (SQLITE_OK when it was accepted).
+int try_sql(const std::string& path, const std::string& sql, std::string* message = nullptr) {
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr);
+  if (message) *message = sqlite3_errmsg(db);
+  sqlite3_close(db);
+  return rc;
+}
+
+TEST(LogTypes, StrictTablesRefuseAValueOfTheWrongType) {
+  const std::string path = fresh_path("strict");
+  {
+    LogWriter w = LogWriter::open(path);
+    write_run(w, make_recording(5, 3, 21), {{"ego", 0, 4}});
+  }
+  std::string why;
+  EXPECT_NE(try_sql(path, "UPDATE actor_state SET x = 'abc'", &why), SQLITE_OK);
+  EXPECT_NE(why.find("typeof(x)"), std::string::npos) << why;
+  EXPECT_NE(try_sql(path, "UPDATE actor_state SET kind = 'car'", &why), SQLITE_OK);
+  EXPECT_NE(why.find("cannot store TEXT value in INTEGER column"), std::string::npos) << why;
+  EXPECT_NE(try_sql(path, "UPDATE frame SET t = 5"), SQLITE_OK)
+      << "an integer is not a REAL either";
+  EXPECT_NE(try_sql(path, "UPDATE scene SET frame_count = 'many'"), SQLITE_OK);
+  EXPECT_NE(try_sql(path, "UPDATE run SET dt = x'00'"), SQLITE_OK);
+  // What the writer stores passes, and -0.0 still reads back as -0.0 (see RoundTripIsBitExact).
+  EXPECT_EQ(try_sql(path, "UPDATE actor_state SET x = x + 0.0"), SQLITE_OK);
+}
+
+TEST(LogTypes, AnOldLogWithTextInARealColumnIsAnErrorNamingIt) {
+  const std::string path = fresh_path("loose_text");
+  {
+    LogWriter w = LogWriter::open(path);
+    write_run(w, make_recording(6, 2, 22), {{"ego", 0, 5}});
+  }
+  bevsim::test::make_pre_strict_log(path);
+  const LogReader reader = LogReader::open(path);
+  const std::int64_t scene = reader.scenes().at(0).id;
+  EXPECT_EQ(reader.read_scene_frames(scene).size(), 6u) << "an old log without bad values reads";
+  exec_sql(path, "UPDATE actor_state SET x = 5 WHERE actor_id = 'ego' AND frame_id = 2");
+  EXPECT_EQ(reader.read_scene_frames(scene).at(1).ego.pose.x, 5.0) << "an integer is a number";
+  exec_sql(path, "UPDATE actor_state SET y = 'abc' WHERE actor_id = 'ego' AND frame_id = 3");
+  std::string msg = error_of([&] { reader.read_scene_frames(scene); });
+  EXPECT_NE(
+      msg.find(
+          path +
+          ": corrupt log: scene 1: frame id 3, actor 'ego': actor_state.y is TEXT, not a number"),
+      std::string::npos)
+      << msg;
+  exec_sql(path, "UPDATE actor_state SET y = 0.5; UPDATE frame SET t = x'01' WHERE id = 4");
+  msg = error_of([&] { reader.read_scene_frames(scene); });
+  EXPECT_NE(msg.find("frame id 4: frame.t is BLOB, not a number"), std::string::npos) << msg;
+  // A strict log refuses to take the bad rows of a loose one.
+  exec_sql(path, "UPDATE frame SET t = 'late' WHERE id = 4");
+  const std::string main_log = fresh_path("strict_main");
+  LogWriter main = LogWriter::open(main_log);
+  msg = error_of([&] { main.append_log(path); });
+  EXPECT_NE(msg.find(path), std::string::npos) << msg;
+  EXPECT_EQ(count_rows(main_log, "frame"), 0) << "all or nothing";
+}
+
+TEST(LogTypes, ScenesOutsideTheirRunAndMissingFramesAreErrors) {
+  const std::string path = fresh_path("tampered");
+  {
+    LogWriter w = LogWriter::open(path);
+    write_run(w, make_recording(20, 2, 23), {{"ego", 0, 19}, {"ego", 5, 9}});
+  }
+  EXPECT_EQ(summarize_log(LogReader::open(path)).scene_frames, 25);
+  exec_sql(path, "UPDATE scene SET frame_count = 10000000 WHERE id = 2");
+  std::string msg = error_of([&] { summarize_log(LogReader::open(path)); });
+  EXPECT_NE(
+      msg.find(path +
+               ": corrupt log: scene 2: frame_count 10000000 does not match its frames [5, 9]"),
+      std::string::npos)
+      << msg;
+  exec_sql(path,
+           "UPDATE scene SET frame_count = 5 WHERE id = 2; DELETE FROM frame WHERE idx >= 10");
+  msg = error_of([&] { summarize_log(LogReader::open(path)); });
+  EXPECT_NE(msg.find("corrupt log: run 1 (scenario merge-03, seed 42) should have 20 frames"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("but 10 are stored; its scenes 1,2 cannot be read"), std::string::npos) << msg;
 }
 
 }  // namespace

@@ -146,6 +146,28 @@ TEST(ClosedLoop, ExtrasAndSelection) {
   EXPECT_EQ(only.count("L2@full"), 0u);
 }
 
+TEST(ClosedLoop, PlannerRecordBecomesSharesOfDecisions) {
+  ClosedLoopExtras x;
+  x.planner.decisions = 20;
+  x.planner.ok = 12;
+  x.planner.soft = 4;
+  x.planner.stretched = 1;
+  x.planner.infeasible = 2;
+  x.planner.policy_failures = 1;
+  x.planner.longest_brake_s = 0.3;
+  const MetricMap m = closed_loop_metrics(scene(5), x);
+  EXPECT_DOUBLE_EQ(m.at("planner_ok_share@full").value, 0.6);
+  EXPECT_DOUBLE_EQ(m.at("planner_soft_share@full").value, 0.2);
+  EXPECT_DOUBLE_EQ(m.at("planner_stretched_share@full").value, 0.05);
+  EXPECT_DOUBLE_EQ(m.at("planner_infeasible_share@full").value, 0.1);
+  EXPECT_DOUBLE_EQ(m.at("policy_failure_share@full").value, 0.05);
+  EXPECT_DOUBLE_EQ(m.at("brake_run_max@full").value, 0.3);
+  // Log replay makes no decisions: it has no planner record at all.
+  const MetricMap replay = closed_loop_metrics(scene(5), ClosedLoopExtras{});
+  for (const char* key : {"planner_ok_share@full", "policy_failure_share@full", "brake_run_max@full"})
+    EXPECT_FALSE(replay.at(key).valid) << key;
+}
+
 TEST(ClosedLoop, RejectsRecordsOutOfOrder) {
   std::vector<TickRecord> r = scene(5);
   std::swap(r[1], r[2]);

@@ -1,0 +1,215 @@
+// Route paths along lane centrelines (sim/world/route.hpp).
+#include "sim/world/route.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace bevsim {
+
+namespace {
+
+// m, the distance over which a route path moves over to a sibling lane whose end connects to the
+// next edge (see build_route_path): 3.2 m across 30 m is a 6 degree lane change.
+constexpr double kMergeLength = 30.0;
+
+}  // namespace
+
+Vec2 RoutePath::point_at(double s) const {
+  if (points.empty()) return {0.0, 0.0};
+  if (s <= 0.0) return points.front();
+  if (s >= arc.back()) {
+    // Past the end: extend along the last segment so that a plan never folds back.
+    const std::size_t n = points.size();
+    if (n < 2) return points.back();
+    const Vec2 d = (points[n - 1] - points[n - 2]).normalized();
+    return points.back() + (s - arc.back()) * d;
+  }
+  const auto it = std::upper_bound(arc.begin(), arc.end(), s);
+  const std::size_t i = static_cast<std::size_t>(it - arc.begin()) - 1;
+  const double seg = arc[i + 1] - arc[i];
+  const double u = seg > 1e-9 ? (s - arc[i]) / seg : 0.0;
+  return points[i] + u * (points[i + 1] - points[i]);
+}
+
+double RoutePath::speed_limit_at(double s) const {
+  if (limits.empty()) return 13.89;
+  const auto it = std::upper_bound(arc.begin(), arc.end(), s);
+  const std::size_t i = std::min(limits.size() - 1, static_cast<std::size_t>(std::max<long>(0, it - arc.begin() - 1)));
+  return limits[i];
+}
+
+std::pair<double, double> RoutePath::project(const Vec2& p, double s_min, double s_max) const {
+  double best_d2 = std::numeric_limits<double>::infinity(), best_s = 0.0, best_lat = 0.0;
+  // Segments are sorted by arc length: start at the first one that ends after s_min.
+  const auto first = std::upper_bound(arc.begin(), arc.end(), s_min);
+  const std::size_t start = first == arc.begin() ? 0 : static_cast<std::size_t>(first - arc.begin()) - 1;
+  for (std::size_t i = start; i + 1 < points.size() && arc[i] <= s_max; ++i) {
+    const Vec2 a = points[i], d = points[i + 1] - a;
+    const double len2 = d.squaredNorm();
+    const double u = len2 > 1e-12 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 q = a + u * d;
+    const double d2 = (p - q).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best_s = arc[i] + u * std::sqrt(len2);
+      const double cross = d.x() * (p - a).y() - d.y() * (p - a).x();
+      best_lat = (cross >= 0 ? 1.0 : -1.0) * std::sqrt(d2);
+    }
+  }
+  return {best_s, best_lat};
+}
+
+namespace {
+
+double distance_to_lane(const Lane& lane, const Vec2& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < lane.centreline.size(); ++i) {
+    const Vec2 a = lane.centreline[i], d = lane.centreline[i + 1] - a;
+    const double len2 = d.squaredNorm();
+    const double u = len2 > 1e-12 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (p - (a + u * d)).norm());
+  }
+  return best;
+}
+
+// Follows internal lanes from `lane` until a lane on `edge`; returns the chain (without `lane`).
+std::vector<std::size_t> chain_to_edge(const RoadMap& map, std::size_t lane, const std::string& edge) {
+  // Breadth-first over successors, through internal lanes only.
+  std::vector<std::vector<std::size_t>> frontier = {{lane}};
+  for (int depth = 0; depth < 6 && !frontier.empty(); ++depth) {
+    std::vector<std::vector<std::size_t>> next;
+    for (const auto& chain : frontier) {
+      for (const std::string& succ : map.lanes[chain.back()].successors) {
+        const auto idx = map.lane_index(succ);
+        if (!idx) continue;
+        std::vector<std::size_t> grown = chain;
+        grown.push_back(*idx);
+        if (map.lanes[*idx].edge_id == edge) return {grown.begin() + 1, grown.end()};
+        if (map.lanes[*idx].internal) next.push_back(std::move(grown));
+      }
+    }
+    frontier = std::move(next);
+  }
+  return {};
+}
+
+}  // namespace
+
+RoutePath build_route_path(const RoadMap& map, const std::vector<std::string>& route, const Pose& start) {
+  std::map<std::string, std::vector<std::size_t>> lanes_of_edge;
+  for (std::size_t i = 0; i < map.lanes.size(); ++i)
+    if (map.lanes[i].drivable) lanes_of_edge[map.lanes[i].edge_id].push_back(i);
+
+  // The route edge the ego is on now: the closest lane among the route's edges, preferring one
+  // that points the way the ego faces.
+  std::size_t edge_pos = 0, current = SIZE_MAX;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t e = 0; e < route.size(); ++e) {
+    for (std::size_t li : lanes_of_edge[route[e]]) {
+      const Lane& lane = map.lanes[li];
+      double d = distance_to_lane(lane, start.position());
+      if (lane.centreline.size() >= 2) {
+        const Vec2 dir = lane.centreline.back() - lane.centreline.front();
+        if (dir.norm() > 1e-6 && dir.normalized().dot(start.heading()) < 0.0) d += 10.0;
+      }
+      if (d < best) {
+        best = d;
+        edge_pos = e;
+        current = li;
+      }
+    }
+  }
+  RoutePath path;
+  auto append_lane = [&](std::size_t li, double skip_m) {
+    const Lane& lane = map.lanes[li];
+    double walked = 0.0;
+    for (std::size_t i = 0; i < lane.centreline.size(); ++i) {
+      if (i > 0) walked += (lane.centreline[i] - lane.centreline[i - 1]).norm();
+      if (walked < skip_m && i + 1 < lane.centreline.size()) continue;
+      const Vec2 p = lane.centreline[i];
+      if (!path.points.empty() && (p - path.points.back()).norm() < 0.05) {
+        // The lane starts where the previous one ended: the segment from that shared point on
+        // belongs to this lane, and so does its speed limit.
+        path.limits.back() = lane.max_speed;
+        continue;
+      }
+      path.arc.push_back(path.points.empty() ? 0.0 : path.arc.back() + (p - path.points.back()).norm());
+      path.points.push_back(p);
+      path.lane_of_point.push_back(lane.id);
+      path.limits.push_back(lane.max_speed);
+    }
+    if (!path.arc.empty()) path.lane_ends.emplace_back(lane.id, path.arc.back());
+  };
+  // Cuts the path back to arc length s_cut (m), ending exactly there.
+  auto cut_at = [&](double s_cut) {
+    const Vec2 end = path.point_at(s_cut);
+    while (path.arc.size() > 1 && path.arc.back() > s_cut - 1e-9) {
+      path.arc.pop_back();
+      path.points.pop_back();
+      path.lane_of_point.pop_back();
+      path.limits.pop_back();
+    }
+    if ((end - path.points.back()).norm() >= 0.05) {
+      path.arc.push_back(path.arc.back() + (end - path.points.back()).norm());
+      path.points.push_back(end);
+      path.lane_of_point.push_back(path.lane_of_point.back());
+      path.limits.push_back(path.limits.back());
+    }
+  };
+  if (current == SIZE_MAX) return path;
+  // The whole lane the ego is on, from its start, so that the ego's projection is inside it.
+  append_lane(current, 0.0);
+  for (std::size_t e = edge_pos; e + 1 < route.size(); ++e) {
+    std::vector<std::size_t> chain = chain_to_edge(map, current, route[e + 1]);
+    if (chain.empty()) {
+      // The lane has no connection to the next edge: move over to a sibling lane that has one.
+      for (std::size_t sibling : lanes_of_edge[route[e]]) {
+        chain = chain_to_edge(map, sibling, route[e + 1]);
+        if (!chain.empty()) {
+          // Merge over the last part of the current lane: leave it kMergeLength before its end
+          // (at most half of it) and join the sibling at its end, a lane change of a few degrees
+          // instead of a sideways step at the end. The current lane's end is not on the path.
+          const Lane& s = map.lanes[sibling];
+          const double lane_start = path.lane_ends.size() > 1 ? path.lane_ends[path.lane_ends.size() - 2].second : 0.0;
+          const double lane_end = path.lane_ends.back().second;
+          cut_at(std::max(lane_start, lane_end - std::min(kMergeLength, 0.5 * (lane_end - lane_start))));
+          path.lane_ends.pop_back();
+          const Vec2 end = s.centreline.back();
+          path.arc.push_back(path.arc.back() + (end - path.points.back()).norm());
+          path.points.push_back(end);
+          path.lane_of_point.push_back(s.id);
+          path.limits.push_back(s.max_speed);
+          path.lane_ends.emplace_back(s.id, path.arc.back());
+          break;
+        }
+      }
+    }
+    if (chain.empty()) break;  // the route cannot be followed further on this map
+    for (std::size_t li : chain) append_lane(li, 0.0);
+    current = chain.back();
+  }
+  return path;
+}
+
+std::vector<std::string> route_from_positions(const RoadMap& map, const std::vector<Vec2>& positions) {
+  std::vector<std::string> route;
+  for (const Vec2& p : positions) {
+    double best = std::numeric_limits<double>::infinity();
+    const Lane* closest = nullptr;
+    for (const Lane& lane : map.lanes) {
+      if (!lane.drivable || lane.internal) continue;
+      const double d = distance_to_lane(lane, p);
+      if (d < best) {
+        best = d;
+        closest = &lane;
+      }
+    }
+    if (closest && best < 0.5 * closest->width + 1.0 && (route.empty() || route.back() != closest->edge_id))
+      route.push_back(closest->edge_id);
+  }
+  return route;
+}
+
+}  // namespace bevsim

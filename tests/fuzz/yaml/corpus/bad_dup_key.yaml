@@ -1,0 +1,4 @@
+name: a
+name: b
+network: redlight_queue/redlight_queue.net.xml
+ego: {id: ego}

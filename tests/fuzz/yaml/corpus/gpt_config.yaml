@@ -1,0 +1,9 @@
+preset: tiny
+n_layer: 2
+n_head: 4
+n_embd: 64
+context_steps: 8
+bev_size: 64
+lr: 0.0003
+dropout: 0.0
+cv_prior: true

@@ -1,0 +1,1 @@
+scenarios: "*/redlight_*.yaml"

@@ -1,0 +1,987 @@
+// The bad-input suite: one table of hostile inputs to every command and every file format, each
+// with the exit code it must give and the fragments its message must hold (the file, field or
+// flag at fault, and why). A case passes only with that exit code: a crash (a signal), a silent
+// acceptance (exit 0) or a wrong code fails it. Most cases fail before SUMO starts; the few that
+// need a run or a log are at the end. Fixtures: tests/tools/fixtures/bad/ (good inputs the cases
+// start from); bad variants are written into each case's scratch folder.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sim/log/log.hpp"
+#include "sim/world/io.hpp"
+#include "tests/support/log_edit.hpp"
+#include "tests/tools/cli_support.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kRoot = BEVSIM_SOURCE_DIR;
+const std::string kFixtures = kRoot + "/tests/tools/fixtures/bad";
+
+// ---- inputs the cases write -----------------------------------------------------------------
+
+const std::string kNet = "{root}/scenarios/redlight_queue/redlight_queue.net.xml";
+const std::string kTrips = "{root}/scenarios/redlight_queue/queue.trips.xml";
+const std::string kIntersection = "{root}/scenarios/intersection/intersection.net.xml";
+
+// A scenario on the red-light queue: `head` replaces the name line, `tail` is appended.
+std::string scenario(const std::string& head = "name: s", const std::string& tail = "") {
+  return head + "\nnetwork: " + kNet + "\nroutes: [" + kTrips +
+         "]\nduration_s: 2\nego:\n  id: ego\n" + tail;
+}
+// A scenario on the intersection whose ego bevsim adds: `ego` is the ego mapping's body.
+std::string od_scenario(const std::string& ego) {
+  return "name: od\nnetwork: " + kIntersection + "\nego:\n" + ego;
+}
+
+// The fixture results document, edited.
+std::string results(const std::function<void(json&)>& edit) {
+  json doc = json::parse(bevsim::read_file(kFixtures + "/results.json"));
+  edit(doc);
+  return doc.dump(2);
+}
+
+// ---- logs -----------------------------------------------------------------------------------
+
+using bevsim::test::exec_sql;
+
+// A log of one run of 80 frames (8 s) on the red-light queue's network: the ego drives east at
+// 10 m/s past one parked car. One scene, the ego's.
+void write_log(const std::string& path) {
+  const std::string net = kRoot + "/scenarios/redlight_queue/redlight_queue.net.xml";
+  bevsim::LogWriter writer = bevsim::LogWriter::open(path);
+  writer.begin_run({"bad_log", 1, net, bevsim::file_hash(net), 0.1});
+  for (int i = 0; i < 80; ++i) {
+    bevsim::Frame f;
+    f.t = 0.1 * i;
+    f.ego.id = "ego";
+    f.ego.pose = {10.0 + 1.0 * i, 0.0, 0.0};
+    f.ego.speed = 10.0;
+    f.ego.length = 4.5;
+    f.ego.width = 1.8;
+    bevsim::Actor parked = f.ego;
+    parked.id = "parked";
+    parked.pose = {60.0, 5.0, 0.0};
+    parked.speed = 0.0;
+    f.actors.push_back(parked);
+    writer.add_frame(f);
+  }
+  writer.add_scene({"ego", 0, 79});
+  writer.commit_run();
+}
+
+// ---- the table ------------------------------------------------------------------------------
+
+struct Case {
+  using Files = std::map<std::string, std::string>;
+  using Setup = std::function<void(const std::string& dir)>;
+  Case(std::string name, std::string args, int exit_code, std::vector<std::string> fragments,
+       Files files = {}, Setup setup = {})
+      : name(std::move(name)),
+        args(std::move(args)),
+        exit_code(exit_code),
+        fragments(std::move(fragments)),
+        files(std::move(files)),
+        setup(std::move(setup)) {}
+
+  std::string name;  // the gtest name: [A-Za-z0-9_]
+  std::string args;  // after `bevsim`; {root}, {fx} (fixtures/bad), {dir} (this case's folder)
+  int exit_code;
+  std::vector<std::string> fragments;  // each must be in the output (placeholders too)
+  Files files;                         // written into {dir} first
+  Setup setup;                         // more set-up, after the files
+};
+
+std::vector<Case> cases() {
+  const std::string run = "run --out {dir}/out ";
+  const std::string regress = "regress {fx}/suite.yaml --policy expert --out {dir}/out ";
+  // Each case: name, command line, exit code, message fragments[, files to write[, set-up]].
+  std::vector<Case> c = {
+      // ---- the command line -------------------------------------------------------------------
+      {"UnknownCommandHelp", "finetune --help", 2, {"unknown command `bevsim finetune`", "run"}},
+      {"UnknownCommand", "frobnicate x", 2, {"unknown command `bevsim frobnicate`"}},
+      {"UnknownLogsCommand", "logs frob x.db", 2, {"unknown command `bevsim logs frob`", "info"}},
+      {"NoCommand", "", 2, {"subcommand"}},
+      {"RunWithoutInput", "run", 2, {"input", "required"}},
+      {"UnknownOption", run + "{fx}/scenario.yaml --bogus 3", 2, {"--bogus"}},
+      {"JobsZero",
+       run + "{fx}/scenario.yaml -j 0",
+       2,
+       {"--jobs: must be an integer in [1, 1024], not `0`"}},
+      {"JobsHuge",
+       run + "{fx}/scenario.yaml -j 99999999999999999999",
+       2,
+       {"--jobs: must be an integer in [1, 1024]"}},
+      {"JobsText", run + "{fx}/scenario.yaml -j two", 2, {"--jobs", "`two`"}},
+      {"DurationNegative",
+       run + "{fx}/scenario.yaml --duration -5",
+       2,
+       {"--duration: must be 0 or in [0.1, 3600] s"}},
+      {"DurationNan",
+       run + "{fx}/scenario.yaml --duration nan",
+       2,
+       {"--duration: must be 0 or in", "`nan`"}},
+      {"DurationInf",
+       run + "{fx}/scenario.yaml --duration inf",
+       2,
+       {"--duration: must be 0 or in", "`inf`"}},
+      {"DurationHuge",
+       run + "{fx}/scenario.yaml --duration 1e300",
+       2,
+       {"--duration: must be 0 or in [0.1, 3600] s"}},
+      {"DurationTiny",
+       run + "{fx}/scenario.yaml --duration 1e-300",
+       2,
+       {"--duration: must be 0 or in [0.1, 3600] s (at least a tick), not `1e-300`"}},
+      {"DeviceUnknown",
+       run + "{fx}/scenario.yaml --device tpu",
+       2,
+       {"--device: must be cpu, cuda or cuda:N, not `tpu`"}},
+      {"SeedNegative",
+       run + "{fx}/scenario.yaml --seed -5",
+       2,
+       {"--seed: must be an integer in [0, 2147483647]"}},
+      {"TimeoutNegative",
+       run + "{fx}/scenario.yaml --timeout -1",
+       2,
+       {"--timeout: must be a number in [0, 604800] s"}},
+      {"TimeoutNan", run + "{fx}/scenario.yaml --timeout nan", 2, {"--timeout: must be a number"}},
+      {"DecideEveryZero",
+       run + "{fx}/scenario.yaml --decide-every 0",
+       2,
+       {"--decide-every: must be an integer in [1, 1000]"}},
+      {"DecideEveryWithGpt",
+       run + "{fx}/scenario.yaml --policy gpt:{root}/agent/models/bevgpt-small.pt --decide-every 5",
+       2,
+       {"--decide-every: a gpt policy decides every tick"}},
+      {"UnknownPolicy",
+       run + "{fx}/scenario.yaml --policy nonsense",
+       2,
+       {"--policy: unknown policy `nonsense`"}},
+      {"GptWithoutModel",
+       run + "{fx}/scenario.yaml --policy gpt:",
+       2,
+       {"--policy: `gpt:` needs a model file"}},
+      {"GptMissingModel",
+       run + "{fx}/scenario.yaml --policy gpt:{dir}/none.pt",
+       2,
+       {"{dir}/none.pt: no such model file"}},
+      {"GptModelIsAFolder",
+       run + "{fx}/scenario.yaml --policy gpt:{dir}",
+       2,
+       {"{dir}: is a folder, not a model"}},
+      {"ShardOutOfRange", run + "{fx}/scenario.yaml --shard 3/2", 2, {"--shard: need 1 <= i <= n"}},
+      {"ShardText", run + "{fx}/scenario.yaml --shard half", 2, {"--shard: expected i/n"}},
+      {"InputIsAFolder", run + "{fx}", 2, {"input", "is a folder, not a file"}},
+      {"InputMissing", run + "{dir}/none.yaml", 2, {"no such file: {dir}/none.yaml"}},
+      {"OutIsAFile",
+       "run {fx}/scenario.yaml --out {fx}/results.json",
+       2,
+       {"--out: {fx}/results.json: exists and is not a folder"}},
+      {"OutUnderAFile",
+       "run {fx}/scenario.yaml --out {fx}/results.json/sub",
+       2,
+       {"--out: {fx}/results.json/sub: cannot create"}},
+
+      // ---- scenario YAML (through `bevsim run`) -------------------------------------------------
+      {"NameEscapesOut",
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:1: name: `../../../x` must not start with `.`"},
+       {{"s.yaml", scenario("name: '../../../x'")}}},
+      {"NameMakesSubfolders",
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:1: name: `a/b` holds `/`"},
+       {{"s.yaml", scenario("name: a/b")}}},
+      {"NameEmpty",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:1: name: `` must not be empty"},
+       {{"s.yaml", scenario("name: ''")}}},
+      {"NameMissing",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:2: name: missing"},
+       {{"s.yaml", scenario("# no name")}}},
+      {"NameIsAList",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:1: name: expected a string, not a list"},
+       {{"s.yaml", scenario("name: [a]")}}},
+      {"DuplicateKey",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:7: name: duplicate key (first given at line 1)"},
+       {{"s.yaml", scenario("name: s", "name: t\n")}}},
+      {"DuplicateNestedKey",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:7: ego.id: duplicate key (first given at line 6)"},
+       {{"s.yaml", scenario("name: s", "  id: other\n")}}},
+      {"KeyIsAList",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:7:", "a key must be a plain name"},
+       {{"s.yaml", scenario("name: s", "? [a, b]\n: 1\n")}}},
+      {"DepartHangs",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:6: ego.depart_s: must be in [0, 3600] s of SUMO time, not 1e9"},
+       {{"s.yaml", od_scenario("  from: left0A0\n  to: A0right0\n  depart_s: 1e9\n")}}},
+      {"DepartNegative",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:6: ego.depart_s: must be in [0, 3600]"},
+       {{"s.yaml", od_scenario("  from: left0A0\n  to: A0right0\n  depart_s: -1\n")}}},
+      {"DepartNan",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:6: ego.depart_s: '.nan' is not a finite number"},
+       {{"s.yaml", od_scenario("  from: left0A0\n  to: A0right0\n  depart_s: .nan\n")}}},
+      {"DurationFieldHuge",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:2: duration_s: must be in (0, 3600] s, not 1e300"},
+       {{"s.yaml", "name: s\nduration_s: 1e300\nnetwork: " + kNet + "\nego:\n  id: ego\n"}}},
+      {"DurationFieldNegative",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:2: duration_s: must be in (0, 3600] s, not -4"},
+       {{"s.yaml", "name: s\nduration_s: -4\nnetwork: " + kNet + "\nego:\n  id: ego\n"}}},
+      {"DurationFieldInf",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:2: duration_s: '.inf' is not a finite number"},
+       {{"s.yaml", "name: s\nduration_s: .inf\nnetwork: " + kNet + "\nego:\n  id: ego\n"}}},
+      {"DurationFieldText",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:2: duration_s: cannot read 'long' as a number"},
+       {{"s.yaml", "name: s\nduration_s: long\nnetwork: " + kNet + "\nego:\n  id: ego\n"}}},
+      {"DurationFieldShorterThanATick",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:2: duration_s: is shorter than one tick"},
+       {{"s.yaml", "name: s\nduration_s: 0.01\nnetwork: " + kNet + "\nego:\n  id: ego\n"}}},
+      {"SeedFieldNegative",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:7: seed: must be >= 0, not -5"},
+       {{"s.yaml", scenario("name: s", "seed: -5\n")}}},
+      {"SeedFieldFraction",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:7: seed: cannot read '1.5' as an integer"},
+       {{"s.yaml", scenario("name: s", "seed: 1.5\n")}}},
+      {"SeedFieldTooBig",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:7: seed: cannot read '99999999999' as an integer"},
+       {{"s.yaml", scenario("name: s", "seed: 99999999999\n")}}},
+      {"StepZero",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:7: step_length_s: must be in (0, 1] s"},
+       {{"s.yaml", scenario("name: s", "step_length_s: 0\n")}}},
+      {"UnknownField",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:7: durashun_s: unknown field"},
+       {{"s.yaml", scenario("name: s", "durashun_s: 4\n")}}},
+      {"EgoMissing",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:1: ego: missing"},
+       {{"s.yaml", "name: s\nnetwork: " + kNet + "\n"}}},
+      {"EgoNotAMapping",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:3: ego: expected a mapping"},
+       {{"s.yaml", "name: s\nnetwork: " + kNet + "\nego: ego\n"}}},
+      {"EgoUnknownToEdge",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:5: ego.to: edge `nowhere` is not in the network"},
+       {{"s.yaml", od_scenario("  from: left0A0\n  to: nowhere\n")}}},
+      {"EgoUnknownFromEdge",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:4: ego.from: edge `nowhere` is not in the network"},
+       {{"s.yaml", od_scenario("  from: nowhere\n  to: A0right0\n")}}},
+      {"EgoUnknownRouteEdge",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:4: ego.route: edge `nowhere` is not in the network"},
+       {{"s.yaml", od_scenario("  route: [left0A0, nowhere]\n")}}},
+      {"EgoFromWithoutTo",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:4: ego: `from:` and `to:` go together"},
+       {{"s.yaml", od_scenario("  from: left0A0\n")}}},
+      {"NetworkMissing",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:2: network: file not found"},
+       {{"s.yaml", "name: s\nnetwork: none.net.xml\nego:\n  id: ego\n"}}},
+      {"NetworkIsAFolder",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:2: network: not a file"},
+       {{"s.yaml", "name: s\nnetwork: .\nego:\n  id: ego\n"}}},
+      {"NetworkNotANetwork",
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml", "not a SUMO network (no <edge> element)"},
+       {{"s.yaml", "name: s\nnetwork: s.yaml\nego:\n  from: a\n  to: b\n"}}},
+      {"RoutesMissing",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:3: routes: file not found"},
+       {{"s.yaml", "name: s\nnetwork: " + kNet + "\nroutes: [none.xml]\nego:\n  id: ego\n"}}},
+      {"BackgroundUnknown",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:7: background: must be `reactive` or `replay`, not `frozen`"},
+       {{"s.yaml", scenario("name: s", "background: frozen\n")}}},
+      {"SumoArgSeed",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:7: sumo_args: `--seed` is set by bevsim itself"},
+       {{"s.yaml", scenario("name: s", "sumo_args: [--seed, '4']\n")}}},
+      {"SumoArgRandom",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:7: sumo_args: `--random` is set by bevsim itself"},
+       {{"s.yaml", scenario("name: s", "sumo_args: [--random]\n")}}},
+      {"SumoArgWithValue",
+       run + "{dir}/s.yaml",
+       2,
+       {"sumo_args: `--net-file=x.xml` is set by bevsim itself"},
+       {{"s.yaml", scenario("name: s", "sumo_args: ['--net-file=x.xml']\n")}}},
+      {"YamlSyntax",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:3: (syntax): end of sequence flow not found"},
+       {{"s.yaml", "name: s\nnetwork: [x\n"}}},
+      {"YamlEmpty",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:1: (file): empty document"},
+       {{"s.yaml", "# nothing\n"}}},
+      {"YamlList",
+       run + "{dir}/s.yaml",
+       2,
+       {"s.yaml:1: (file): expected a mapping (a scenario or a suite)"},
+       {{"s.yaml", "- a\n- b\n"}}},
+      {"ResultsGivenAsScenario", run + "{fx}/results.json", 2, {"results.json", "unknown field"}},
+
+      // ---- suite YAML ---------------------------------------------------------------------------
+      {"SuiteSeedTwice",
+       run + "{dir}/suite.yaml",
+       2,
+       {"suite.yaml:2: seeds: seed 1 is listed twice"},
+       {{"suite.yaml", "scenarios: [{fx}/scenario.yaml]\nseeds: [1, 1]\n"}}},
+      {"SuiteSeedNegative",
+       run + "{dir}/suite.yaml",
+       2,
+       {"suite.yaml:2: seeds: must be >= 0, not -1"},
+       {{"suite.yaml", "scenarios: [{fx}/scenario.yaml]\nseeds: [-1]\n"}}},
+      {"SuiteSeedText",
+       run + "{dir}/suite.yaml",
+       2,
+       {"suite.yaml:2: seeds: cannot read 'x' as an integer"},
+       {{"suite.yaml", "scenarios: [{fx}/scenario.yaml]\nseeds: [x]\n"}}},
+      {"SuiteSeedsNotAList",
+       run + "{dir}/suite.yaml",
+       2,
+       {"suite.yaml:2: seeds: expected a non-empty list"},
+       {{"suite.yaml", "scenarios: [{fx}/scenario.yaml]\nseeds: 5\n"}}},
+      {"SuiteNoScenarios",
+       run + "{dir}/suite.yaml",
+       2,
+       {"suite.yaml:1: scenarios: must list at least one"},
+       {{"suite.yaml", "scenarios: []\n"}}},
+      {"SuiteGlobMatchesNothing",
+       run + "{dir}/suite.yaml",
+       2,
+       {"suite.yaml:1: scenarios: glob matches no file"},
+       {{"suite.yaml", "scenarios: ['zz*.yaml']\n"}}},
+      {"SuiteScenarioMissing",
+       run + "{dir}/suite.yaml",
+       2,
+       {"suite.yaml:1: scenarios: file not found"},
+       {{"suite.yaml", "scenarios: [none.yaml]\n"}}},
+      {"SuiteScenarioIsAFolder",
+       run + "{dir}/suite.yaml",
+       2,
+       {"suite.yaml:1: scenarios: not a file"},
+       {{"suite.yaml", "scenarios: ['{fx}']\n"}}},
+      {"SuiteTwoScenariosOneName",
+       run + "{dir}/suite.yaml",
+       2,
+       {"suite.yaml:1: scenarios: two scenarios are named `s`"},
+       {{"suite.yaml", "scenarios: [a.yaml, b.yaml]\n"},
+        {"a.yaml", scenario()},
+        {"b.yaml", scenario()}}},
+      {"SuiteDurationHuge",
+       run + "{dir}/suite.yaml",
+       2,
+       {"suite.yaml:2: duration_s: must be in (0, 3600] s, not 1e300"},
+       {{"suite.yaml", "scenarios: [{fx}/scenario.yaml]\nduration_s: 1e300\n"}}},
+      {"SuiteUnknownField",
+       run + "{dir}/suite.yaml",
+       2,
+       {"suite.yaml:2: seed: unknown field"},
+       {{"suite.yaml", "scenarios: [{fx}/scenario.yaml]\nseed: 1\n"}}},
+      {"SuiteDuplicateKey",
+       run + "{dir}/suite.yaml",
+       2,
+       {"suite.yaml:2: scenarios: duplicate key"},
+       {{"suite.yaml", "scenarios: [{fx}/scenario.yaml]\nscenarios: [{fx}/scenario.yaml]\n"}}},
+      {"SuiteBadScenarioNamesIt",
+       run + "{dir}/suite.yaml",
+       2,
+       {"{dir}/a.yaml:1: name: `a/b` holds `/`"},
+       {{"suite.yaml", "scenarios: [a.yaml]\n"}, {"a.yaml", scenario("name: a/b")}}},
+
+      // ---- regress: baseline JSON, tolerance YAML, options
+      // ----------------------------------------
+      {"RegressWithoutBaseline", regress, 2, {"--baseline: required"}},
+      {"BaselineMissing",
+       regress + "--baseline {dir}/none.json",
+       2,
+       {"{dir}/none.json: baseline not found"}},
+      {"BaselineIsAFolder",
+       regress + "--baseline {dir}",
+       2,
+       {"{dir}: baseline is a folder, not a JSON file"}},
+      {"BaselineNotJson",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: baseline is not valid JSON: parse error at line 1, column 12"},
+       {{"b.json", "{\"format\": "}}},
+      {"BaselineNotAnObject",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: not a bevsim results document"},
+       {{"b.json", "[1, 2]"}}},
+      {"BaselineEmpty",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: scenarios: the baseline has none"},
+       {{"b.json", results([](json& d) { d["scenarios"] = json::array(); })}}},
+      {"BaselineWithoutFormat",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: format: missing"},
+       {{"b.json", results([](json& d) { d.erase("format"); })}}},
+      {"BaselineOtherFormat",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: format: \"bevsim-results-0\""},
+       {{"b.json", results([](json& d) { d["format"] = "bevsim-results-0"; })}}},
+      {"BaselineOtherPolicy",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: policy: the baseline is of policy `cv`, this run of `expert`"},
+       {{"b.json", results([](json& d) { d["policy"] = "cv"; })}}},
+      {"BaselineOtherSuite",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: suite: the baseline is of suite `smoke`"},
+       {{"b.json", results([](json& d) { d["suite"] = "smoke"; })}}},
+      {"BaselineStringMetric",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: scenarios[0]: metrics.L2@full: expected a number, got a string (\"0.0\")"},
+       {{"b.json", results([](json& d) { d["scenarios"][0]["metrics"]["L2@full"] = "0.0"; })}}},
+      {"BaselineStringSeed",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: scenarios[0]: seed: expected an integer"},
+       {{"b.json", results([](json& d) { d["scenarios"][0]["seed"] = "1"; })}}},
+      {"BaselineNameless",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: scenarios[0]: name: missing"},
+       {{"b.json", results([](json& d) { d["scenarios"][0].erase("name"); })}}},
+      {"BaselineMetricsNotAnObject",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: scenarios[0]: metrics: expected an object"},
+       {{"b.json", results([](json& d) {
+           d["scenarios"][0]["metrics"] = json::array({1, 2});
+         })}}},
+      {"BaselineFailedScenario",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: scenarios[0] (bad_ok seed=1): status: the baseline holds a failed scenario"},
+       {{"b.json", results([](json& d) { d["scenarios"][0]["status"] = "failed"; })}}},
+      {"BaselineBadStatus",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: scenarios[0]: status: must be"},
+       {{"b.json", results([](json& d) { d["scenarios"][0]["status"] = "great"; })}}},
+      {"BaselineScenarioTwice",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: scenarios[1]: scenario bad_ok seed 1 appears twice"},
+       {{"b.json", results([](json& d) { d["scenarios"].push_back(d["scenarios"][0]); })}}},
+      {"BaselineEventTimeText",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"{dir}/b.json: scenarios[0]: events[0].t: expected a number"},
+       {{"b.json", results([](json& d) {
+           d["scenarios"][0]["events"] = json::array({{{"type", "collision"}, {"t", "soon"}}});
+         })}}},
+      {"UpdateBaselineWithShard",
+       regress + "--update-baseline --baseline {dir}/b.json --shard 1/2",
+       2,
+       {"--update-baseline: not with --shard"}},
+      {"UpdateBaselineWithoutFile",
+       regress + "--update-baseline",
+       2,
+       {"--update-baseline: give --baseline FILE"}},
+      {"AllowNewWhenUpdating",
+       regress + "--update-baseline --baseline {dir}/b.json --allow-new",
+       2,
+       {"--allow-new: only applies"}},
+      {"JunitIsAFolder",
+       regress + "--baseline {fx}/results.json --junit {dir}",
+       2,
+       {"--junit: {dir}: is a folder"}},
+      {"ToleranceMissing",
+       regress + "--baseline {fx}/results.json --tolerance {dir}/none.yaml",
+       2,
+       {"--tolerance", "no such file: {dir}/none.yaml"}},
+      {"ToleranceNegative",
+       regress + "--baseline {fx}/results.json --tolerance {dir}/t.yaml",
+       2,
+       {"{dir}/t.yaml:1: default.abs: must be >= 0, not -1"},
+       {{"t.yaml", "default: {abs: -1}\n"}}},
+      {"ToleranceNan",
+       regress + "--baseline {fx}/results.json --tolerance {dir}/t.yaml",
+       2,
+       {"{dir}/t.yaml:1: default.rel: '.nan' is not a finite number"},
+       {{"t.yaml", "default: {rel: .nan}\n"}}},
+      {"ToleranceBetterList",
+       regress + "--baseline {fx}/results.json --tolerance {dir}/t.yaml",
+       2,
+       {"{dir}/t.yaml:2: metrics.CR@*.better: expected a string, not a list"},
+       {{"t.yaml", "metrics:\n  \"CR@*\": {better: [up]}\n"}}},
+      {"ToleranceBetterSideways",
+       regress + "--baseline {fx}/results.json --tolerance {dir}/t.yaml",
+       2,
+       {"{dir}/t.yaml:1: default.better: must be `higher` or `lower`, not `sideways`"},
+       {{"t.yaml", "default: {better: sideways}\n"}}},
+      {"ToleranceUnknownField",
+       regress + "--baseline {fx}/results.json --tolerance {dir}/t.yaml",
+       2,
+       {"{dir}/t.yaml:1: defaults: unknown field"},
+       {{"t.yaml", "defaults: {abs: 1}\n"}}},
+      {"ToleranceDuplicateRule",
+       regress + "--baseline {fx}/results.json --tolerance {dir}/t.yaml",
+       2,
+       {"{dir}/t.yaml:3: metrics.CR@*: duplicate key"},
+       {{"t.yaml", "metrics:\n  \"CR@*\": {abs: 0}\n  \"CR@*\": {abs: 1}\n"}}},
+      {"ToleranceMetricsList",
+       regress + "--baseline {fx}/results.json --tolerance {dir}/t.yaml",
+       2,
+       {"{dir}/t.yaml:1: metrics: expected a mapping"},
+       {{"t.yaml", "metrics: [CR]\n"}}},
+      {"ToleranceSyntax",
+       regress + "--baseline {fx}/results.json --tolerance {dir}/t.yaml",
+       2,
+       {"{dir}/t.yaml:", "(syntax)"},
+       {{"t.yaml", "default: {abs: 1\nmetrics: {}\n"}}},
+
+      // ---- merge --------------------------------------------------------------------------------
+      {"MergeStringMetric",
+       "merge {fx}/results.json {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: scenarios[0]: metrics.L2@full: expected a number, got a string"},
+       {{"b.json", results([](json& d) {
+           d["scenarios"][0]["name"] = "other";
+           d["scenarios"][0]["metrics"]["L2@full"] = "fast";
+         })}}},
+      {"MergeOverlap",
+       "merge {fx}/results.json {fx}/results.json --out {dir}/m.json",
+       2,
+       {"scenario bad_ok seed 1 is also in {fx}/results.json"}},
+      {"MergeOtherPolicy",
+       "merge {fx}/results.json {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: policy: `idm` differs from `expert` of {fx}/results.json"},
+       {{"b.json", results([](json& d) {
+           d["policy"] = "idm";
+           d["scenarios"][0]["name"] = "other";
+         })}}},
+      {"MergeNotJson",
+       "merge {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: results file is not valid JSON"},
+       {{"b.json", "not json"}}},
+      {"MergeInputIsAFolder",
+       "merge {dir} --out {dir}/m.json",
+       2,
+       {"inputs", "is a folder, not a file: {dir}"}},
+      {"MergeOutIsAFolder",
+       "merge {fx}/results.json --out {dir}",
+       2,
+       {"--out: {dir}: is a folder, not a file"}},
+
+      // ---- report -------------------------------------------------------------------------------
+      {"ReportDifferentScenarios",
+       "report {fx}/results.json {dir}/r/results.json --no-map --out {dir}/rep",
+       2,
+       {"{dir}/r/results.json: its scenarios differ from those of {fx}/results.json",
+        "only in the first, e.g. bad_ok seed 1", "--allow-different-scenarios"},
+       {{"r/results.json", results([](json& d) { d["scenarios"][0]["name"] = "other"; })}}},
+      {"ReportStringMetric",
+       "report {dir}/r/results.json --no-map --out {dir}/rep",
+       2,
+       {"{dir}/r/results.json: scenarios[0]: metrics.CR@full: expected a number, got a string"},
+       {{"r/results.json",
+         results([](json& d) { d["scenarios"][0]["metrics"]["CR@full"] = "none"; })}}},
+      {"ReportStringSummaryMetric",
+       "report {dir}/r/results.json --no-map --out {dir}/rep",
+       2,
+       {"{dir}/r/results.json: summary.metrics.L2@full: expected a number"},
+       {{"r/results.json", results([](json& d) { d["summary"]["metrics"]["L2@full"] = "zero"; })}}},
+      {"ReportPictureSize",
+       "report {fx}/results.json --no-map --out {dir}/rep --picture-size 5",
+       2,
+       {"--picture-size: must be an integer in [200, 4000], not `5`"}},
+      {"ReportOutIsAFile",
+       "report {fx}/results.json --no-map --out {fx}/results.json",
+       2,
+       {"--out: {fx}/results.json: exists and is not a folder"}},
+      {"ReportLabelCount",
+       "report {fx}/results.json --no-map --out {dir}/rep --label a,b",
+       2,
+       {"--label: 2 labels for 1"}},
+      {"ReportInputIsAFolder",
+       "report {dir} --no-map --out {dir}/rep",
+       2,
+       {"{dir}: results file is a folder, not a JSON file"}},
+      {"ReportInputMissing",
+       "report {dir}/none.json --no-map --out {dir}/rep",
+       2,
+       {"{dir}/none.json: results file not found"}},
+
+      // ---- render -------------------------------------------------------------------------------
+      {"RenderEveryZero",
+       "render {fx}/scenario.yaml --out {dir}/r --every 0",
+       2,
+       {"--every: must be an integer in [1, 1000000]"}},
+      {"RenderScale",
+       "render {fx}/scenario.yaml --out {dir}/r --scale 99",
+       2,
+       {"--scale: must be an integer in [1, 16]"}},
+      {"RenderSeedNegative",
+       "render {fx}/scenario.yaml --out {dir}/r --seed -1",
+       2,
+       {"--seed: must be an integer"}},
+      {"RenderDurationNegative",
+       "render {fx}/scenario.yaml --out {dir}/r --duration -1",
+       2,
+       {"--duration: must be 0 or in [0.1, 3600] s"}},
+      {"RenderBadName",
+       "render {dir}/s.yaml --out {dir}/r",
+       2,
+       {"{dir}/s.yaml:1: name: `a/b` holds `/`"},
+       {{"s.yaml", scenario("name: a/b")}}},
+      {"RenderSuite",
+       "render {fx}/suite.yaml --out {dir}/r",
+       2,
+       {"suite.yaml:1: (file): this is a suite, not a scenario"}},
+      {"RenderOutIsAFile",
+       "render {fx}/scenario.yaml --out {fx}/results.json",
+       2,
+       {"--out: {fx}/results.json: exists"}},
+
+      // ---- record (its options are another engineer's; its input files are the loader's) -------
+      {"RecordSeedTwice",
+       "record {dir}/suite.yaml --out {dir}/l.db",
+       2,
+       {"suite.yaml:2: seeds: seed 1 is listed twice"},
+       {{"suite.yaml", "scenarios: [{fx}/scenario.yaml]\nseeds: [1, 1]\n"}}},
+      {"RecordBadName",
+       "record {dir}/s.yaml --out {dir}/l.db",
+       2,
+       {"{dir}/s.yaml:1: name: `../x` must not start"},
+       {{"s.yaml", scenario("name: ../x")}}},
+
+      // ---- logs ---------------------------------------------------------------------------------
+      {"LogsInfoMissing",
+       "logs info {dir}/none.db",
+       2,
+       {"{dir}/none.db: cannot open log: no such file"}},
+      {"LogsInfoFolder", "logs info {dir}", 2, {"{dir}: cannot open log: not a regular file"}},
+      {"LogsInfoJunk",
+       "logs info {dir}/junk.db",
+       2,
+       {"{dir}/junk.db: not a bevsim log: not a SQLite database"},
+       {{"junk.db", "this is not a database at all"}}},
+      {"LogsInfoForeignDatabase",
+       "logs info {dir}/other.db",
+       2,
+       {"{dir}/other.db: not a bevsim log"},
+       {},
+       [](const std::string& dir) {
+         exec_sql(dir + "/other.db", "CREATE TABLE t(a); INSERT INTO t VALUES (1);");
+       }},
+      {"LogsInfoOtherVersion",
+       "logs info {dir}/l.db",
+       2,
+       {"{dir}/l.db: log format version 99 is not supported"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         exec_sql(dir + "/l.db", "UPDATE meta SET value = '99' WHERE key = 'format_version'");
+       }},
+      {"LogsInfoMissingFrames",
+       "logs info {dir}/l.db",
+       2,
+       {"{dir}/l.db: corrupt log: run 1 (scenario bad_log, seed 1) should have 80 frames",
+        "but 10 are stored"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         exec_sql(dir + "/l.db",
+                  "DELETE FROM actor_state WHERE frame_id > 10; DELETE FROM frame WHERE id > 10;");
+       }},
+      {"LogsInfoSceneFrameCount",
+       "logs info {dir}/l.db",
+       2,
+       {"{dir}/l.db: corrupt log: scene 1: frame_count 10000000 does not match its frames [0, 79]"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         exec_sql(dir + "/l.db", "UPDATE scene SET frame_count = 10000000");
+       }},
+      {"LogsInfoSceneOutsideRun",
+       "logs info {dir}/l.db",
+       2,
+       {"{dir}/l.db: corrupt log: scene 1: frames [0, 999] are not inside the run's 80 frames"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         exec_sql(dir + "/l.db", "UPDATE scene SET last_frame = 999, frame_count = 1000");
+       }},
+      {"LogsInfoTextInOldLog",
+       "logs info {dir}/l.db",
+       2,
+       {"{dir}/l.db: corrupt log: scene 1: scene.frame_count is TEXT, not INTEGER"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         bevsim::test::make_pre_strict_log(dir + "/l.db");
+         exec_sql(dir + "/l.db", "UPDATE scene SET frame_count = 'many'");
+       }},
+
+      // ---- eval-open ----------------------------------------------------------------------------
+      {"EvalMaxSamplesNegative",
+       "eval-open --data {dir}/l.db --out {dir}/e --max-samples -1",
+       2,
+       {"--max-samples: must be an integer in [0, 1000000000], not `-1`"}},
+      {"EvalStrideZero",
+       "eval-open --data {dir}/l.db --out {dir}/e --stride 0",
+       2,
+       {"--stride: must be an integer in [1, 1000000]"}},
+      {"EvalContextZero",
+       "eval-open --data {dir}/l.db --out {dir}/e --context 0",
+       2,
+       {"--context: must be an integer in [1, 1000]"}},
+      {"EvalValFraction",
+       "eval-open --data {dir}/l.db --out {dir}/e --val-fraction 2",
+       2,
+       {"--val-fraction: must be a number in [0, 1]"}},
+      {"EvalSplit",
+       "eval-open --data {dir}/l.db --out {dir}/e --split test",
+       2,
+       {"--split: must be val, train or all, not `test`"}},
+      {"EvalPolicy",
+       "eval-open --data {dir}/l.db --out {dir}/e --policy expert",
+       2,
+       {"--policy: eval-open takes cv, idm or gpt"}},
+      {"EvalNoData",
+       "eval-open --data , --out {dir}/e",
+       2,
+       {"--data: give one or more log databases"}},
+      {"EvalDataMissing",
+       "eval-open --data {dir}/none.db --out {dir}/e",
+       2,
+       {"{dir}/none.db: cannot open log: no such file"}},
+      {"EvalSameLogTwice",
+       "eval-open --data {dir}/l.db,{dir}/./l.db --out {dir}/e",
+       2,
+       {"{dir}/./l.db: this log is given twice (also as {dir}/l.db)"},
+       {},
+       [](const std::string& dir) { write_log(dir + "/l.db"); }},
+      {"EvalSameSceneTwice",
+       "eval-open --data {dir}/l.db,{dir}/copy.db --out {dir}/e",
+       2,
+       {"{dir}/copy.db: scene 1 (scenario bad_log, seed 1, ego ego): the same scene is already in "
+        "the data as {dir}/l.db"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         fs::copy_file(dir + "/l.db", dir + "/copy.db");
+       }},
+      {"EvalOutIsAFile",
+       "eval-open --data {dir}/l.db --out {fx}/results.json",
+       2,
+       {"--out: {fx}/results.json: exists and is not a folder"}},
+      // Slow: reads frames (after opening the network in SUMO for the map).
+      {"EvalTextInARealColumn",
+       "eval-open --data {dir}/l.db --out {dir}/e --context 2 --split all",
+       2,
+       {"{dir}/l.db: corrupt log: scene 1: frame id 6, actor 'ego': actor_state.x is TEXT, not a "
+        "number"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         bevsim::test::make_pre_strict_log(dir + "/l.db");
+         exec_sql(dir + "/l.db",
+                  "UPDATE actor_state SET x = 'abc' WHERE frame_id = 6 AND actor_id = 'ego'");
+       }},
+
+      // ---- plan and train (their options are other engineers'; these only run the binary) -------
+      {"PlanInputMissing", "plan --in {dir}/none.json", 2, {"{dir}/none.json"}},
+      {"TrainDataMissing",
+       "train --data {dir}/none.db --preset tiny --out {dir}/m.pt --steps 1",
+       2,
+       {"{dir}/none.db: cannot open log: no such file"}},
+      {"TrainSameLogTwice",
+       "train --data {dir}/l.db,{dir}/l.db --preset tiny --out {dir}/m.pt --steps 1",
+       2,
+       {"{dir}/l.db: this log is given twice"},
+       {},
+       [](const std::string& dir) { write_log(dir + "/l.db"); }},
+  };
+  if (::geteuid() != 0)  // root writes into a read-only folder anyway
+    c.push_back({"OutReadOnly",
+                 "run {fx}/scenario.yaml --out {dir}/ro/out",
+                 2,
+                 {"--out: {dir}/ro/out: cannot"},
+                 {},
+                 [](const std::string& dir) {
+                   fs::create_directories(dir + "/ro");
+                   ::chmod((dir + "/ro").c_str(), 0555);
+                 }});
+  return c;
+}
+
+std::string substitute(std::string text, const std::string& dir) {
+  const std::pair<std::string, std::string> vars[] = {
+      {"{root}", kRoot}, {"{fx}", kFixtures}, {"{dir}", dir}};
+  for (const auto& [key, value] : vars)
+    for (std::size_t at = text.find(key); at != std::string::npos;
+         at = text.find(key, at + value.size()))
+      text.replace(at, key.size(), value);
+  return text;
+}
+
+// gtest prints a parameter as its bytes unless told otherwise.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name << ": bevsim " << c.args; }
+
+class BadInput : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BadInput, ExitsWithAMessageNamingTheInput) {
+  const Case& c = GetParam();
+  const std::string dir = bevsim::test::test_tmp_dir("bad_input").string();
+  fs::remove_all(dir);  // a re-run starts from nothing
+  fs::create_directories(dir);
+  for (const auto& [name, text] : c.files) {
+    fs::create_directories(fs::path(dir + "/" + name).parent_path());
+    std::ofstream(dir + "/" + name) << substitute(text, dir);
+  }
+  if (c.setup) c.setup(dir);
+  const std::string log = dir + "/output.log";
+  const int rc = bevsim::test::run_bevsim(substitute(c.args, dir), log);
+  const std::string output = bevsim::read_file(log);
+  EXPECT_NE(rc, -1) << "crashed (a signal):\n" << output;
+  EXPECT_EQ(rc, c.exit_code) << output;
+  for (const std::string& fragment : c.fragments)
+    EXPECT_NE(output.find(substitute(fragment, dir)), std::string::npos)
+        << "expected `" << substitute(fragment, dir) << "` in:\n"
+        << output;
+  // Messages that name nothing the user gave.
+  for (const char* unclear : {"terminate called", "bad_alloc", "[json.exception", "bad conversion",
+                              "Segmentation", "0.000000 to", "Process Error"})
+    EXPECT_EQ(output.find(unclear), std::string::npos) << "unclear message `" << unclear << "`:\n"
+                                                       << output;
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return info.param.name;
+                         });
+
+TEST(BadInputTable, HasEnoughCasesForEveryCommand) {
+  const std::vector<Case> all = cases();
+  EXPECT_GE(all.size(), 80u);
+  std::map<std::string, int> per_command;
+  for (const Case& c : all) per_command[c.args.substr(0, c.args.find(' '))] += 1;
+  for (const char* command : {"run", "regress", "merge", "report", "render", "record", "logs",
+                              "eval-open", "plan", "train"})
+    EXPECT_GT(per_command[command], 0) << command;
+}
+
+// ---- the gate end to end (slow: three short runs of one scenario) ----------------------------
+
+TEST(BadInputGate, MissingNewAndAllowedScenariosGiveTheirExitCodes) {
+  const std::string dir = bevsim::test::test_tmp_dir("bad_input").string();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string regress =
+      "regress " + kFixtures + "/suite.yaml --policy expert --out " + dir + "/out ";
+  const std::string base = dir + "/base.json";
+  ASSERT_EQ(bevsim::test::run_bevsim(regress + "--update-baseline --baseline " + base,
+                                     dir + "/update.log"),
+            0)
+      << bevsim::read_file(dir + "/update.log");
+  json doc = json::parse(bevsim::read_file(base));
+  ASSERT_EQ(doc["scenarios"].size(), 1u);
+  // The baseline has a scenario the run lacks: a finding.
+  json ghost = doc;
+  ghost["scenarios"].push_back(doc["scenarios"][0]);
+  ghost["scenarios"][1]["name"] = "ghost";
+  std::ofstream(dir + "/ghost.json") << ghost.dump();
+  EXPECT_EQ(bevsim::test::run_bevsim(
+                regress + "--baseline " + dir + "/ghost.json --junit " + dir + "/j.xml",
+                dir + "/ghost.log"),
+            1);
+  EXPECT_NE(bevsim::read_file(dir + "/ghost.log")
+                .find("MISSING scenarios (in the baseline, not in the run) (1):\n  ghost seed=1"),
+            std::string::npos)
+      << bevsim::read_file(dir + "/ghost.log");
+  EXPECT_NE(bevsim::read_file(dir + "/j.xml").find("name=\"ghost seed=1\""), std::string::npos);
+  // The baseline lacks a metric the run has: a finding, unless --allow-new.
+  json fewer = doc;
+  fewer["scenarios"][0]["metrics"].erase("L2@full");
+  std::ofstream(dir + "/fewer.json") << fewer.dump();
+  EXPECT_EQ(
+      bevsim::test::run_bevsim(regress + "--baseline " + dir + "/fewer.json", dir + "/fewer.log"),
+      1);
+  EXPECT_NE(bevsim::read_file(dir + "/fewer.log").find("bad_ok seed=1: L2@full"), std::string::npos)
+      << bevsim::read_file(dir + "/fewer.log");
+  EXPECT_EQ(bevsim::test::run_bevsim(regress + "--baseline " + dir + "/fewer.json --allow-new",
+                                     dir + "/allow.log"),
+            0)
+      << bevsim::read_file(dir + "/allow.log");
+}
+
+}  // namespace
