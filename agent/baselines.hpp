@@ -25,14 +25,26 @@ class ExpertReplayPolicy final : public ReferencePolicy {
 };
 
 // Tracks the reference pass: at tick k the waypoints are the logged ego centres of ticks
-// k+1 .. k+40 (past the end of the log, straight on at the log's last velocity), written in the
-// ego frame of the ego as it is now in the closed loop. It tests the planner and the control path, not a driver:
-// with `background: replay` it must reproduce the expert.
+// m+1 .. m+40 (past the end of the log, straight on at the log's last velocity), written in the
+// ego frame of the ego as it is now in the closed loop. It tests the planner and the control
+// path, not a driver: with `background: replay` it must reproduce the expert.
+// m is the reference tick that the ego is at: k while it keeps to the reference's timetable
+// (within 2 m of the reference's position at k). When it has fallen behind (after a braking
+// fallback), m is the reference tick, between the last one matched and k, whose position is
+// nearest to the ego, and the waypoints follow the reference's path from there at the
+// reference's speeds, reached from the ego's own speed at 1.5 m/s^2 at most. Without that it
+// would be asked to jump to where the reference is at k, a plan that no planner can meet, and
+// it would never start again.
 class TrackPolicy final : public ReferencePolicy {
  public:
   std::string name() const override { return "track"; }
   Decision decide_on_reference(const PolicyInput& input,
                                const std::vector<Frame>& reference) override;
+  // The reference tick matched at the last decision (m above).
+  std::size_t matched_tick() const { return matched_; }
+
+ private:
+  std::size_t matched_ = 0;
 };
 
 // Keeps the current speed and heading for the next 4 s.

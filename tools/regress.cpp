@@ -64,9 +64,10 @@ Tolerance read_tolerance(const YamlReader& r, const std::string& field, Toleranc
   return t;
 }
 
-// Progress and time to collision get better as they grow; every other metric as it shrinks.
+// Progress, time to collision and the planner's ok share get better as they grow; every other
+// metric as it shrinks.
 bool higher_is_better_by_default(const std::string& key) {
-  return key.rfind("progress", 0) == 0 || key.rfind("min_ttc", 0) == 0;
+  return key.rfind("progress", 0) == 0 || key.rfind("min_ttc", 0) == 0 || key.rfind("planner_ok_share", 0) == 0;
 }
 
 }  // namespace

@@ -337,7 +337,7 @@ class Backend final : public SumoBackend {
   // in OpenStreetMap imports, the next step then fails `MSVehicle::getBackPositionOnLane:
   // Assertion 'false'` and takes the process down. Re-inserting the vehicle where it is makes
   // SUMO recompute them. A same-lane moveTo is not enough (libsumo short-cuts it), so it goes
-  // through the next lane of its route and back. See docs/research/sumo-sec_assert.md.
+  // through the next lane of its route and back. See docs/sumo-notes.md, section 2.
   void reinsert_on_internal_lane(const std::string& id) {
     const std::string lane = sumo_api::Vehicle::getLaneID(id);
     if (lane.empty() || lane[0] != ':') return;

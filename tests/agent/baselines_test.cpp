@@ -172,12 +172,41 @@ TEST(TrackPolicy, GoesOnAtTheLastVelocityPastTheEnd) {
   }
   // A decision tick past the log's end extrapolates from the end too.
   const long late_tick = kReferenceTicks + 5;
-  const Decision late = track.decide_on_reference(loop.input(late_tick), ref);
+  const Vec2 late_spot = last + static_cast<double>(late_tick - (kReferenceTicks - 1)) * step;
+  const Pose late_ego{late_spot.x(), late_spot.y(), ref.back().ego.pose.yaw};
+  LoopState late_loop = loop_with_ego(late_ego);
+  const Decision late = track.decide_on_reference(late_loop.input(late_tick), ref);
   ASSERT_TRUE(late.valid) << late.error;
   for (int i = 0; i < kDecisionSteps; ++i) {
     const Vec2 want = last + static_cast<double>(late_tick + 1 + i - (kReferenceTicks - 1)) * step;
-    EXPECT_NEAR((world_from_body(ego, late.waypoints_ego[i]) - want).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((world_from_body(late_ego, late.waypoints_ego[i]) - want).norm(), 0.0, 1e-9);
   }
+}
+
+TEST(TrackPolicy, AnEgoThatFellBehindDepartsAlongThePathFromWhereItIs) {
+  const std::vector<Frame> ref = reference_log();
+  TrackPolicy track;
+  // Stopped where the reference was at tick 10, while the reference is at tick 30 (12 m on).
+  const Pose ego = ref[10].ego.pose;
+  LoopState loop = loop_with_ego(ego);
+  loop.history.back().ego.speed = 0.0;
+  const Decision d = track.decide_on_reference(loop.input(30), ref);
+  ASSERT_TRUE(d.valid) << d.error;
+  EXPECT_EQ(track.matched_tick(), 10u);
+  Vec2 before = ego.position();
+  double previous_speed = 0.0;
+  for (int i = 0; i < kDecisionSteps; ++i) {
+    const Vec2 w = world_from_body(ego, d.waypoints_ego[i]);
+    EXPECT_NEAR(w.norm(), kRadius, 0.01) << "on the reference's circle, waypoint " << i;
+    const double speed = (w - before).norm() / kDecisionDt;
+    // From rest at 1.5 m/s^2 up to the reference's 6 m/s: 0.15 m/s more per tick.
+    EXPECT_NEAR(speed, std::min(6.0, 0.15 * (i + 1)), 0.01) << "waypoint " << i;
+    EXPECT_GE(speed, previous_speed - 1e-9);
+    previous_speed = speed;
+    before = w;
+  }
+  // Waypoint 39 is 0.15 * (1 + ... + 40) * 0.1 = 12.3 m along the path: short of tick 30.
+  EXPECT_LT((world_from_body(ego, d.waypoints_ego[39]) - ref[30].ego.pose.position()).norm(), 2.0);
 }
 
 TEST(TrackPolicy, WithoutAReferenceOrAFrameItIsInvalid) {

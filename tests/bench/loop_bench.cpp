@@ -53,34 +53,30 @@ BENCHMARK(BM_SumoStep)->Arg(0)->Arg(1)->Iterations(250)->Unit(benchmark::kMicros
 
 // Every benchmark here steps the same 250 ticks from the same start, so the ratios compare
 // like with like (SUMO gets slower as the grid fills up).
-// One closed-loop tick with the idm policy, as the runner does it (rasterizer off): snapshot,
-// decide, plan (min-jerk), place the ego, step SUMO, score with Box2D. Compare with
-// BM_SumoStep/0 (DESIGN.md target: <= 1.3x).
-void BM_ClosedLoopTick(benchmark::State& state) {
-  auto world = warm_grid(EgoMode::external);
-  agent::IdmPolicy idm;
-  idm.begin_run(world->road_map());
-  const std::vector<std::string> route = world->ego_route();
-  const RoutePath path = build_route_path(world->road_map(), route, world->frame().ego.pose);
-  Scorer scorer(world->road_map(), path.points);
+// One closed-loop tick per iteration, as the runner does it (rasterizer off): snapshot, decide
+// with `policy`, plan (min-jerk), place the ego, step SUMO, score with Box2D.
+void closed_loop_ticks(benchmark::State& state, SumoWorld& world, Policy& policy) {
+  const std::vector<std::string> route = world.ego_route();
+  const RoutePath path = build_route_path(world.road_map(), route, world.frame().ego.pose);
+  Scorer scorer(world.road_map(), path.points);
   planner::Planner planner;
-  const planner::Limits limits = limits_for(world->ego_dynamics());
+  const planner::Limits limits = limits_for(world.ego_dynamics());
   std::deque<Frame> history;
   long tick = 0;
   for (auto _ : state) {
-    history.push_back(world->frame());
+    history.push_back(world.frame());
     if (history.size() > 8) history.pop_front();
     const Frame& now = history.back();
-    if (!world->ego_present()) {
+    if (!world.ego_present()) {
       state.SkipWithError("the ego left the network");
       break;
     }
     PolicyInput input;
     input.history = &history;
-    input.map = &world->road_map();
+    input.map = &world.road_map();
     input.ego_route = &route;
     input.tick = tick++;
-    const Decision d = idm.decide(input);
+    const Decision d = policy.decide(input);
     planner::PlanRequest request;
     request.p0 = now.ego.pose.position();
     request.v0 = now.ego.speed * now.ego.pose.heading();
@@ -89,10 +85,18 @@ void BM_ClosedLoopTick(benchmark::State& state) {
     for (const Vec2& w : d.waypoints_ego) request.waypoints.push_back(world_from_body(now.ego.pose, w));
     const planner::PlanResult plan = planner.plan(request);
     const planner::FlatState next = plan.trajectory.evaluate(0.1);
-    world->place_ego({next.x, next.y, next.theta});
-    world->step();
+    world.place_ego({next.x, next.y, next.theta});
+    world.step();
     benchmark::DoNotOptimize(scorer.score(now));
   }
+}
+
+// The idm policy's tick. Compare with BM_SumoStep/0 (DESIGN.md target: <= 1.3x).
+void BM_ClosedLoopTick(benchmark::State& state) {
+  auto world = warm_grid(EgoMode::external);
+  agent::IdmPolicy idm;
+  idm.begin_run(world->road_map());
+  closed_loop_ticks(state, *world, idm);
   state.SetLabel("idm + planner + Box2D scoring + SUMO step + snapshot");
 }
 BENCHMARK(BM_ClosedLoopTick)->Iterations(250)->Unit(benchmark::kMicrosecond);
@@ -106,39 +110,7 @@ void BM_ClosedLoopTickGpt(benchmark::State& state) {
   agent::GptPolicy gpt(std::string(BEVSIM_SOURCE_DIR) + "/agent/models/bevgpt-small.pt",
                        agent::GptRuntime{"cpu", 1});
   gpt.begin_run(world->road_map());
-  const std::vector<std::string> route = world->ego_route();
-  const RoutePath path = build_route_path(world->road_map(), route, world->frame().ego.pose);
-  Scorer scorer(world->road_map(), path.points);
-  planner::Planner planner;
-  const planner::Limits limits = limits_for(world->ego_dynamics());
-  std::deque<Frame> history;
-  long tick = 0;
-  for (auto _ : state) {
-    history.push_back(world->frame());
-    if (history.size() > 8) history.pop_front();
-    const Frame& now = history.back();
-    if (!world->ego_present()) {
-      state.SkipWithError("the ego left the network");
-      break;
-    }
-    PolicyInput input;
-    input.history = &history;
-    input.map = &world->road_map();
-    input.ego_route = &route;
-    input.tick = tick++;
-    const Decision d = gpt.decide(input);
-    planner::PlanRequest request;
-    request.p0 = now.ego.pose.position();
-    request.v0 = now.ego.speed * now.ego.pose.heading();
-    request.theta0 = now.ego.pose.yaw;
-    request.limits = limits;
-    for (const Vec2& w : d.waypoints_ego) request.waypoints.push_back(world_from_body(now.ego.pose, w));
-    const planner::PlanResult plan = planner.plan(request);
-    const planner::FlatState next = plan.trajectory.evaluate(0.1);
-    world->place_ego({next.x, next.y, next.theta});
-    world->step();
-    benchmark::DoNotOptimize(scorer.score(now));
-  }
+  closed_loop_ticks(state, *world, gpt);
   state.SetLabel("gpt (bevgpt-small) + planner + Box2D scoring + SUMO step + snapshot");
 }
 BENCHMARK(BM_ClosedLoopTickGpt)

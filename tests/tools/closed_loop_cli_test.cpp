@@ -95,6 +95,26 @@ TEST(Regress, SmokeSuiteWithIdmPassesAgainstTheCommittedBaseline) {
             std::string::npos);
 }
 
+// `track` on a replayed background retraces the expert on the library: the regression gate of
+// the planner and control path (issue 12), against its own committed baseline.
+TEST(Regress, SmokeSuiteWithTrackOnAReplayedBackgroundPassesAgainstTheCommittedBaseline) {
+  const std::string out = tmp("regress-track");
+  const int rc = run_bevsim("regress " + kSmoke + " --policy track --background replay -j 2 --baseline " + kRoot +
+                                "/scenarios/suites/smoke.track.baseline.json --tolerance " + kRoot +
+                                "/scenarios/suites/smoke.tolerance.yaml --out " + out,
+                            out + ".log");
+  EXPECT_EQ(rc, 0) << bevsim::read_file(out + ".log");
+  const auto doc = results(out);
+  for (const auto& s : doc["scenarios"]) {
+    const auto& m = s["metrics"];
+    EXPECT_LE(m["L2@4s"].get<double>(), 0.10) << s["name"];
+    EXPECT_LE(m["L2@full"].get<double>(), 0.5) << s["name"];
+    EXPECT_EQ(m["CR@full"].get<double>(), 0.0) << s["name"];
+    EXPECT_EQ(m["OR@full"].get<double>(), 0.0) << s["name"];
+    EXPECT_EQ(m["ORda@full"].get<double>(), 0.0) << s["name"];
+  }
+}
+
 TEST(Regress, AWorsenedMetricExitsOneAndIsNamed) {
   // A baseline in which idm drove better than it does: its L2 now counts as a regression.
   auto base = nlohmann::json::parse(bevsim::read_file(kRoot + "/scenarios/suites/smoke.idm.baseline.json"));
