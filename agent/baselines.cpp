@@ -6,11 +6,7 @@
 namespace bevsim::agent {
 
 std::vector<Vec2> logged_future_ego(const std::vector<Frame>& frames, std::size_t k) {
-  return logged_future_ego(frames, k, frames[k].ego.pose);
-}
-
-std::vector<Vec2> logged_future_ego(const std::vector<Frame>& frames, std::size_t k,
-                                    const Pose& now) {
+  const Pose& now = frames[k].ego.pose;
   std::vector<Vec2> out;
   out.reserve(kDecisionSteps);
   for (int i = 1; i <= kDecisionSteps; ++i) {
@@ -76,8 +72,7 @@ Decision ExpertReplayPolicy::decide_on_reference(const PolicyInput& input,
 Decision TrackPolicy::decide_on_reference(const PolicyInput& input,
                                           const std::vector<Frame>& reference) {
   Decision d;
-  const auto k = reference_tick(reference, input.tick);
-  if (!k || !input.history || input.history->empty()) {
+  if (!reference_tick(reference, input.tick) || !input.history || input.history->empty()) {
     d.error = "track needs the reference pass and the current frame";
     return d;
   }
@@ -97,17 +92,21 @@ Decision TrackPolicy::decide_on_reference(const PolicyInput& input,
   constexpr double kOnScheduleM = 2.0, kSameSpotM = 0.05;
   const auto tick = static_cast<std::size_t>(input.tick);
   std::size_t at = tick;
-  if ((reference_at(tick) - now.position()).norm() > kOnScheduleM) {
+  auto distance = [&](std::size_t m) { return (reference_at(m) - now.position()).norm(); };
+  if (distance(tick) > kOnScheduleM) {
     const std::size_t first = std::min(matched_, tick);
-    std::vector<double> distance(tick - first + 1);
-    for (std::size_t m = first; m <= tick; ++m) distance[m - first] = (reference_at(m) - now.position()).norm();
-    const double nearest = *std::min_element(distance.begin(), distance.end());
-    while (at > first && distance[at - first] > nearest + kSameSpotM) --at;
+    double nearest = distance(tick);
+    for (std::size_t m = first; m < tick; ++m) nearest = std::min(nearest, distance(m));
+    while (at > first && distance(at) > nearest + kSameSpotM) --at;
   }
   matched_ = at;
-  std::vector<Vec2> targets(kDecisionSteps);
-  for (int i = 1; i <= kDecisionSteps; ++i) targets[i - 1] = reference_at(at + static_cast<std::size_t>(i));
-  if (at < tick) targets = catch_up(reference_at, at, input.history->back().ego.speed);
+  std::vector<Vec2> targets;
+  if (at < tick) {
+    targets = catch_up(reference_at, at, input.history->back().ego.speed);
+  } else {
+    targets.reserve(kDecisionSteps);
+    for (int i = 1; i <= kDecisionSteps; ++i) targets.push_back(reference_at(at + static_cast<std::size_t>(i)));
+  }
   d.waypoints_ego.reserve(kDecisionSteps);
   for (const Vec2& target : targets) d.waypoints_ego.push_back(body_from_world(now, target));
   d.valid = true;

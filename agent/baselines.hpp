@@ -54,11 +54,9 @@ class ConstantVelocityPolicy final : public Policy {
   Decision decide(const PolicyInput& input) override;
 };
 
-// The logged future of the ego from tick k in the ego frame of `now` (by default the logged ego
-// of tick k): 40 waypoints, the last one repeated past the end of the log. Used by the replay
-// and tracking policies and the dataset labels.
+// The logged future of the ego from tick k in the ego frame of the logged ego at tick k: 40
+// waypoints, the last one repeated past the end of the log. Used by the replay policy and the
+// dataset labels.
 std::vector<Vec2> logged_future_ego(const std::vector<Frame>& frames, std::size_t k);
-std::vector<Vec2> logged_future_ego(const std::vector<Frame>& frames, std::size_t k,
-                                    const Pose& now);
 
 }  // namespace bevsim::agent

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "agent/dataset.hpp"
-#include "sim/world/io.hpp"
 
 namespace bevsim::agent {
 
@@ -13,15 +12,24 @@ std::vector<Vec2> fit_waypoints_cubic(const std::array<float, 2 * kGptWaypoints>
                                       double speed_mps) {
   // Per axis, the residual after the fixed linear term (v0 t along x, nothing along y) is
   // fitted by b t^2 + c t^3: one 40 x 2 least-squares problem with two right-hand sides.
-  Eigen::Matrix<double, kGptWaypoints, 2> basis;
+  // The basis depends on the waypoint times only, so it and its factorisation are made once.
+  using Basis = Eigen::Matrix<double, kGptWaypoints, 2>;
+  static const Basis basis = [] {
+    Basis b;
+    for (int k = 0; k < kGptWaypoints; ++k) {
+      const double t = (k + 1) * kDecisionDt;
+      b.row(k) << t * t, t * t * t;
+    }
+    return b;
+  }();
+  static const Eigen::ColPivHouseholderQR<Basis> qr(basis);
   Eigen::Matrix<double, kGptWaypoints, 2> target;
   const double v0 = speed_mps;
   for (int k = 0; k < kGptWaypoints; ++k) {
     const double t = (k + 1) * kDecisionDt;
-    basis.row(k) << t * t, t * t * t;
     target.row(k) << waypoints[2 * k] - v0 * t, waypoints[2 * k + 1];
   }
-  const Eigen::Matrix<double, 2, 2> coeffs = basis.colPivHouseholderQr().solve(target);
+  const Eigen::Matrix<double, 2, 2> coeffs = qr.solve(target);
   const Eigen::Matrix<double, kGptWaypoints, 2> smooth = basis * coeffs;
   std::vector<Vec2> fitted;
   fitted.reserve(kGptWaypoints);
@@ -31,12 +39,7 @@ std::vector<Vec2> fit_waypoints_cubic(const std::array<float, 2 * kGptWaypoints>
 }
 
 GptPolicy::GptPolicy(const std::string& checkpoint_path, const GptRuntime& runtime)
-    : model_(GptModel::load(checkpoint_path, runtime)), checkpoint_path_(checkpoint_path) {}
-
-const std::string& GptPolicy::checkpoint_hash() const {
-  if (!checkpoint_hash_) checkpoint_hash_ = file_hash(checkpoint_path_);
-  return *checkpoint_hash_;
-}
+    : model_(GptModel::load(checkpoint_path, runtime)) {}
 
 void GptPolicy::begin_run(const RoadMap& map) {
   rasterizer_.emplace(map, bev_config_for_size(model_.config().bev_size));

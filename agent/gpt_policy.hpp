@@ -47,13 +47,9 @@ class GptPolicy final : public Policy {
   Decision decide(const PolicyInput& input) override;
 
   const GptConfig& config() const { return model_.config(); }
-  // FNV-1a of the checkpoint file, computed on first use (it reads the whole file again).
-  const std::string& checkpoint_hash() const;
 
  private:
   GptModel model_;
-  std::string checkpoint_path_;
-  mutable std::optional<std::string> checkpoint_hash_;
   std::optional<BevRasterizer> rasterizer_;
   Bev bev_;                        // the current BEV, (3, H, W), reused every decision
   std::optional<Actor> last_ego_;  // the ego at the previous decision

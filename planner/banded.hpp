@@ -56,13 +56,6 @@ class BandedLU {
     return band_[index(i, j)];
   }
 
-  // Row i from column i - Lower on (so row(i)[j - i + Lower] is entry (i, j)), for callers
-  // that fill whole rows; the same bounds as operator() apply to what they write.
-  double* row(int i) {
-    assert(!factorized_ && i >= 0 && i < n_);
-    return band_.data() + static_cast<size_t>(i) * kWidth;
-  }
-
   // Factorises in place. Returns false when a pivot is zero or not finite (a singular or
   // non-finite matrix); solve() and solve_transposed() must not be called then.
   bool factorize() {

@@ -58,10 +58,7 @@ void add_knot(KnotReport* report, const Eigen::Vector2d& v, const Eigen::Vector2
     // The heading turns at lat / speed; the bicycle allows kappa_max * speed, and below
     // creep_speed kappa_max * creep_speed: tan(phi) = L * rate / max(v, creep).
     const double steer_tan = limits.wheelbase * (lat / speed) / std::max(speed, limits.creep_speed);
-    if (steer_tan > report->max_steer_tan) {
-      report->max_steer_tan = steer_tan;
-      report->max_steer = std::atan(steer_tan);
-    }
+    report->max_steer_tan = std::max(report->max_steer_tan, steer_tan);
     if (v.dot(before) < 0.0) report->max_reverse = std::max(report->max_reverse, speed);
   } else {
     // At rest the acceleration is the start of a motion along the held heading (flat_state).
@@ -79,10 +76,7 @@ void add_turn(KnotReport* report, double duration, double arc, const Eigen::Vect
   const double turn = std::abs(std::atan2(cross, before.dot(after)));
   const double steer_tan =
       limits.wheelbase * turn / std::max(arc, limits.creep_speed * duration);
-  if (steer_tan > report->max_steer_tan) {
-    report->max_steer_tan = steer_tan;
-    report->max_steer = std::atan(steer_tan);
-  }
+  report->max_steer_tan = std::max(report->max_steer_tan, steer_tan);
 }
 
 Eigen::Vector2d unit(double angle) { return Eigen::Vector2d(std::cos(angle), std::sin(angle)); }
@@ -94,10 +88,6 @@ void KnotReport::add(const Eigen::Vector2d& v, const Eigen::Vector2d& a, double 
   add_knot(this, v, a, unit(heading), limits);
 }
 
-void KnotReport::add_piece(double duration, double arc, double heading_before,
-                           double heading_after, const Limits& limits) {
-  add_turn(this, duration, arc, unit(heading_before), unit(heading_after), limits);
-}
 
 Eigen::Vector2d KnotReport::add(const Piece& piece, const Eigen::Vector2d& heading,
                                 const Limits& limits) {
@@ -112,6 +102,8 @@ Eigen::Vector2d KnotReport::add(const Piece& piece, const Eigen::Vector2d& headi
   add_knot(this, v, piece.acceleration(T), heading, limits);
   return after;
 }
+
+double KnotReport::max_steer() const { return std::atan(max_steer_tan); }
 
 bool KnotReport::within(const Limits& limits) const {
   const double s = 1.0 + kLimitSlack;
@@ -130,7 +122,8 @@ std::vector<KnotReport::Bound> KnotReport::broken(const Limits& limits) const {
   check("accel", max_accel, limits.accel);
   check("decel", max_decel, limits.emergency_decel);
   check("lat_accel", max_lat_accel, limits.lat_accel);
-  check("steer", max_steer, limits.steer_max);
+  // As within() compares it: tangents, and the angle for the message.
+  if (!(max_steer_tan <= std::tan(limits.steer_max) * s)) out.push_back({"steer", max_steer(), limits.steer_max});
   check("reverse", max_reverse, 0.0);
   return out;
 }

@@ -96,11 +96,10 @@ struct KnotReport {
   double max_accel = 0.0;      // m/s^2, >= 0, the largest longitudinal acceleration
   double max_decel = 0.0;      // m/s^2, >= 0, the largest longitudinal deceleration
   double max_lat_accel = 0.0;  // m/s^2, |v x a| / |v|
-  // rad, the steering angle that the heading's turn takes, atan(L |theta'| / max(|v|, creep))
-  // at the knots and atan(L |dtheta| / max(arc, creep * T)) over the pieces: |phi| of the
-  // bicycle at and above creep_speed
-  double max_steer = 0.0;
-  double max_steer_tan = 0.0;  // tan(max_steer), what within() compares
+  // tan of the steering angle that the heading's turn takes: L |theta'| / max(|v|, creep) at
+  // the knots and L |dtheta| / max(arc, creep * T) over the pieces, tan|phi| of the bicycle at
+  // and above creep_speed (max_steer() is the angle)
+  double max_steer_tan = 0.0;
   double max_reverse = 0.0;    // m/s, >= 0, the largest speed of a knot that moves backwards
 
   // Adds one knot with velocity v (m/s) and acceleration a (m/s^2). `heading` (rad) is the
@@ -108,13 +107,11 @@ struct KnotReport {
   // still): backwards is measured against it, and so is a_long when |v| < kStandstillSpeed.
   void add(const Eigen::Vector2d& v, const Eigen::Vector2d& a, double heading,
            const Limits& limits);
-  // Adds the piece that ends at a knot: its duration (s), its arc length (m), and the heading
-  // at its start and at its end (rad, held where the speed is below kStandstillSpeed).
-  void add_piece(double duration, double arc, double heading_before, double heading_after,
-                 const Limits& limits);
-  // add_piece() and add() for `piece`, which starts with the unit heading vector `heading`;
-  // returns the heading at its end (for the next piece).
+  // Adds `piece`, which starts with the unit heading vector `heading`: the turn of the heading
+  // over the piece (its arc length and the headings at its ends, held where the speed is below
+  // kStandstillSpeed) and the knot at its end; returns the heading at its end (for the next piece).
   Eigen::Vector2d add(const Piece& piece, const Eigen::Vector2d& heading, const Limits& limits);
+  double max_steer() const;  // rad, atan(max_steer_tan)
   bool within(const Limits& limits) const;
   // A bound that the knots break: its name (speed, accel, decel, lat_accel, steer, reverse), the
   // worst value and the bound.

@@ -6,13 +6,6 @@
 namespace bevsim::planner {
 namespace {
 
-// kFalling[m][j] = j! / (j - m)!: the coefficient that the m-th derivative puts on tau^j's
-// coefficient at tau = 1 (and, for j = m, at tau = 0).
-constexpr double kFalling[6][6] = {
-    {1, 1, 1, 1, 1, 1},   {0, 1, 2, 3, 4, 5},    {0, 0, 2, 6, 12, 20},
-    {0, 0, 0, 6, 24, 60}, {0, 0, 0, 0, 24, 120}, {0, 0, 0, 0, 0, 120},
-};
-
 bool finite(const Eigen::Vector2d& v) { return v.allFinite(); }
 
 std::string field_error(const char* field, size_t index, const char* why) {

@@ -220,22 +220,27 @@ PlanResult Planner::plan(const PlanRequest& request) {
   const bool stops = stop < M - 1;
   const int pieces = stop - first + 1;  // of the min-jerk part
   const bool departure = speed0 < limits.creep_speed && pieces >= 2;
-  std::optional<Eigen::Vector2d> a0 = request.a0;
-  if (waits) a0.reset();  // the acceleration after a wait is free, like any other knot's
-  if (departure && a0) {
+  // The start acceleration: free after a wait (like any other knot's), and along the heading for
+  // a departure.
+  const bool a0_fixed = request.a0.has_value() && !waits;
+  Eigen::Vector2d a0 = a0_fixed ? *request.a0 : Eigen::Vector2d::Zero();
+  if (departure && a0_fixed) {
     const Eigen::Vector2d heading(std::cos(theta0), std::sin(theta0));
-    a0 = heading * heading.dot(*a0);
+    a0 = heading * heading.dot(a0);
   }
   // The deviation of the waypoints that the rests move onto p0 or the last waypoint.
   double rest_deviation = 0.0;
   for (int i = 0; i < first; ++i) rest_deviation = std::max(rest_deviation, (w[i] - request.p0).norm());
   for (int i = stop; i < M; ++i) rest_deviation = std::max(rest_deviation, (w[i] - w[M - 1]).norm());
 
-  // One rung of the ladder: solve, check the knots (from the coefficients, without building a
-  // Trajectory), and keep the result when it is feasible.
-  auto attempt = [&](double time_scale, double soft_weight, bool at_first_rung) {
+  // The problem at one time scale, with the rests cut off; the rungs at that scale then change
+  // only its soft weight.
+  double time_scale = 1.0;
+  double wait = 0.0;
+  auto prepare = [&](double scale) {
+    time_scale = scale;
     make_problem(request, time_scale, &problem_);
-    double wait = 0.0;
+    wait = 0.0;
     if (waits) {
       for (int i = 0; i < first; ++i) wait += problem_.durations[i];
       problem_.waypoints.erase(problem_.waypoints.begin(), problem_.waypoints.begin() + first);
@@ -251,9 +256,16 @@ PlanResult Planner::plan(const PlanRequest& request) {
       problem_.v_final.setZero();
       problem_.a_final.reset();
     }
-    problem_.a0 = a0;
-    problem_.soft_weight = soft_weight;
+    if (a0_fixed)
+      problem_.a0 = a0;
+    else
+      problem_.a0.reset();
     if (departure) problem_.depart_heading = theta0;
+  };
+  // One rung of the ladder at the prepared time scale: solve, check the knots (from the
+  // coefficients, without building a Trajectory), and keep the result when it is feasible.
+  auto attempt = [&](double soft_weight, bool at_first_rung) {
+    problem_.soft_weight = soft_weight;
     ++result.solves;
     if (!solver_.solve(problem_)) return false;
     KnotReport knots;
@@ -293,13 +305,14 @@ PlanResult Planner::plan(const PlanRequest& request) {
   };
 
   // (1) Hard waypoints.
-  if (attempt(1.0, 0.0, true)) {
+  prepare(1.0);
+  if (attempt(0.0, true)) {
     result.status = PlanStatus::ok;
     return result;
   }
   // (2) Soft waypoints, largest weight (smallest deviation) first.
   for (double weight : fallback.soft_weights) {
-    if (attempt(1.0, weight, false)) {
+    if (attempt(weight, false)) {
       result.status =
           result.max_deviation <= fallback.waypoint_tolerance ? PlanStatus::ok : PlanStatus::soft;
       return result;
@@ -307,10 +320,9 @@ PlanResult Planner::plan(const PlanRequest& request) {
   }
   // (3) Stretched durations.
   for (double f : fallback.stretch_factors) {
-    bool found = attempt(f, 0.0, false);
-    for (size_t k = 0; !found && k < fallback.soft_weights.size(); ++k) {
-      found = attempt(f, fallback.soft_weights[k], false);
-    }
+    prepare(f);
+    bool found = attempt(0.0, false);
+    for (size_t k = 0; !found && k < fallback.soft_weights.size(); ++k) found = attempt(fallback.soft_weights[k], false);
     if (found) {
       result.status = PlanStatus::stretched;
       return result;

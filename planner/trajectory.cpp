@@ -19,13 +19,9 @@ double speed_at(const Trajectory& traj, double t) { return traj.derivative(1, t)
 Eigen::Vector2d Piece::derivative(int order, double s) const {
   assert(order >= 0);
   if (order > 5) return Eigen::Vector2d::Zero();
-  // kFactor[order][k] = (k + order)! / k!: the coefficient of s^k in the order-th derivative
-  // is coeffs(k + order) times it.
-  static constexpr double kFactor[6][6] = {
-      {1, 1, 1, 1, 1, 1},       {1, 2, 3, 4, 5, 0},    {2, 6, 12, 20, 0, 0},
-      {6, 24, 60, 0, 0, 0},     {24, 120, 0, 0, 0, 0}, {120, 0, 0, 0, 0, 0},
-  };
-  const double* f = kFactor[order];
+  // The coefficient of s^k in the order-th derivative is coeffs(k + order) times
+  // kFalling[order][k + order].
+  const double* f = kFalling[order] + order;
   double x = 0.0, y = 0.0;
   for (int k = 5 - order; k >= 0; --k) {
     x = x * s + coeffs(0, k + order) * f[k];

@@ -11,6 +11,13 @@
 
 namespace bevsim::planner {
 
+// kFalling[m][j] = j! / (j - m)!: the coefficient that the m-th derivative puts on the
+// coefficient of tau^j at tau = 1 (and, for j = m, at tau = 0).
+inline constexpr double kFalling[6][6] = {
+    {1, 1, 1, 1, 1, 1},   {0, 1, 2, 3, 4, 5},    {0, 0, 2, 6, 12, 20},
+    {0, 0, 0, 6, 24, 60}, {0, 0, 0, 0, 24, 120}, {0, 0, 0, 0, 0, 120},
+};
+
 // Below this speed (m/s) the heading is undefined: it is held at its last defined value, the
 // steering angle is 0 and the acceleration is taken along the held heading.
 inline constexpr double kStandstillSpeed = 1e-3;

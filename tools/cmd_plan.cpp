@@ -12,8 +12,10 @@
 //          "time_scale", "max_deviation" (m, null when infeasible), "hard_violations" (why the
 //          hard-waypoint solution was not ok, "" when it was),
 //          "samples": [{"t", "x", "y", "theta", "v", "a", "phi", "jerk"}, ...]}
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -113,16 +115,14 @@ class RequestReader {
         if (key == "a_max") {
           fail(field, "no longer a limit: give accel, emergency_decel and lat_accel (m/s^2)");
         }
-        bool known = false;
-        for (const auto& [name, member] : kFields) {
-          if (key != name) continue;
-          request.limits.*member = finite(value, field);
-          known = true;
+        const auto* known = std::find_if(std::begin(kFields), std::end(kFields),
+                                         [&](const auto& f) { return key == f.first; });
+        if (known == std::end(kFields)) {
+          std::string names;
+          for (const auto& f : kFields) names += (names.empty() ? "" : ", ") + std::string(f.first);
+          fail(field, "unknown; known: " + names);
         }
-        if (!known) {
-          fail(field, "unknown; known: v_max, accel, decel, emergency_decel, lat_accel, "
-                      "steer_max, wheelbase, creep_speed");
-        }
+        request.limits.*(known->second) = finite(value, field);
       }
     }
 

@@ -65,8 +65,8 @@ int regress_command(const RegressArgs& args) {
   if (mpi.size > 1)
     suite.items = shard_items(suite.items, std::to_string(mpi.rank + 1) + "/" + std::to_string(mpi.size));
   const ToleranceTable tolerances = args.tolerance.empty() ? ToleranceTable{} : load_tolerances(args.tolerance);
-  const std::string policy_name = make_policy(args.policy, args.device)->name();
   check_policy_options(args.policy, 1);
+  const std::string policy_name = make_policy(args.policy, args.device)->name();
   // Everything that can be refused is refused before the suite runs.
   nlohmann::json baseline;
   if (args.update_baseline) {

@@ -114,7 +114,7 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const std::str
                             {"scenario_file", file_of[r.name]},
                             {"ego_path", r.ego_path}, {"reference_path", r.reference_path},
                             {"events", to_json(r)["events"]}};
-    write_file_atomic(dir + "/trajectories/" + r.name + "-s" + std::to_string(r.seed) + ".json", trace.dump() + "\n");
+    write_file_atomic(path_inside(dir, trajectory_file(r.name, r.seed)), trace.dump() + "\n");
   }
   const std::string results_path = dir + "/results.json";
   write_file_atomic(results_path, dump_json(results_document(suite.name, policy_name, results)));

@@ -14,6 +14,7 @@
 
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
+#include "sim/world/results.hpp"
 #include "tools/command.hpp"
 
 namespace bevsim::tools {
@@ -177,8 +178,7 @@ void check_policy_options(const std::string& policy_spec, int decide_every) {
 
 void check_output_names(const std::string& out, const Suite& suite) {
   for (const SuiteItem& item : suite.items)
-    path_inside(out,
-                "trajectories/" + item.scenario.name + "-s" + std::to_string(item.seed) + ".json");
+    path_inside(out, trajectory_file(item.scenario.name, item.seed));
 }
 
 }  // namespace bevsim::tools

@@ -375,8 +375,7 @@ void sample_nearest(const MosaicView& mosaic, const NearestMap& map, int width, 
 
 namespace {
 
-// The columns [ua, ub] of row v where every e_k >= 0 (empty when ua > ub). Shared by both
-// versions of fill_quad, so that they visit the same pixels.
+// The columns [ua, ub] of row v where every e_k >= 0 (empty when ua > ub).
 inline void row_range(const QuadCoverage& q, int v, int width, int& ua, int& ub) {
   if (q.narrow) {  // the whole box's columns: one SIMD step anyway
     ua = std::max(0, static_cast<int>(std::ceil(q.u_lo)));
@@ -420,87 +419,85 @@ inline std::uint8_t blend_pixel(const float base[4], const float step[4], int i,
   return static_cast<std::uint8_t>(p + (((level - p) * a + 128) >> 8));
 }
 
-int fill_quad_scalar(const QuadCoverage& q, std::uint8_t level, std::uint8_t* plane, int width,
-                     int* span_lo, int* span_hi) {
-  int visited = 0;
-  for (int v = q.v0; v <= q.v1; ++v) {
-    int ua, ub;
-    row_range(q, v, width, ua, ub);
-    if (ua > ub) continue;
-    visited += ub - ua + 1;
-    span_lo[v] = std::min(span_lo[v], ua);
-    span_hi[v] = std::max(span_hi[v], ub);
-    float base[4], step[4];
-    row_start(q, v, ua, base, step);
-    std::uint8_t* px = plane + static_cast<std::size_t>(v) * width + ua;
-    for (int i = 0; i <= ub - ua; ++i) px[i] = blend_pixel(base, step, i, level, px[i]);
-  }
-  return visited;
+// Blends `level` into the n pixels of one row from px on, with coverage alpha = the clamped min
+// of e_k = base[k] + step[k] * i at pixel i; one version per instruction set.
+void blend_row_scalar(std::uint8_t* px, int n, const float base[4], const float step[4], std::uint8_t level) {
+  for (int i = 0; i < n; ++i) px[i] = blend_pixel(base, step, i, level, px[i]);
 }
 
 #ifdef BEVSIM_BEV_X86
 // Eight pixels at a time; lanes past the row's end get a = 0, which leaves their bytes as they
 // are (((level - p) 0 + 128) >> 8 = 0), so whole groups of 8 are written back.
-__attribute__((target("avx2"))) int fill_quad_avx2(const QuadCoverage& q, std::uint8_t level,
-                                                   std::uint8_t* plane, int width, int* span_lo,
-                                                   int* span_hi) {
+__attribute__((target("avx2"))) void blend_row_avx2(std::uint8_t* px, int n, const float base[4],
+                                                    const float step[4], std::uint8_t level) {
   const __m256 lane = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256i lane_i = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
   const __m256 scale = _mm256_set1_ps(256.0f), half = _mm256_set1_ps(0.5f);
   const __m256i lvl = _mm256_set1_epi32(level), round = _mm256_set1_epi32(128);
-  int visited = 0;
-  for (int v = q.v0; v <= q.v1; ++v) {
-    int ua, ub;
-    row_range(q, v, width, ua, ub);
-    if (ua > ub) continue;
-    visited += ub - ua + 1;
-    span_lo[v] = std::min(span_lo[v], ua);
-    span_hi[v] = std::max(span_hi[v], ub);
-    float base[4], step[4];
-    row_start(q, v, ua, base, step);
-    __m256 b[4], st[4];
-    for (int k = 0; k < 4; ++k) {
-      b[k] = _mm256_set1_ps(base[k]);
-      st[k] = _mm256_set1_ps(step[k]);
-    }
-    std::uint8_t* px = plane + static_cast<std::size_t>(v) * width + ua;
-    const int n = ub - ua + 1;
-    for (int i = 0; i < n; i += 8) {
-      const __m256 x = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(i)), lane);
-      __m256 d[4];
-      for (int k = 0; k < 4; ++k) d[k] = _mm256_add_ps(b[k], _mm256_mul_ps(st[k], x));
-      __m256 alpha = _mm256_min_ps(_mm256_min_ps(d[0], d[1]), _mm256_min_ps(d[2], d[3]));
-      alpha = _mm256_min_ps(_mm256_max_ps(alpha, zero), one);
-      __m256i a = _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(alpha, scale), half));
-      const __m256i inside = _mm256_cmpgt_epi32(_mm256_set1_epi32(n - i), lane_i);
-      a = _mm256_and_si256(a, inside);
-      const __m256i p =
-          _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(px + i)));
-      const __m256i delta = _mm256_srai_epi32(
-          _mm256_add_epi32(_mm256_mullo_epi32(_mm256_sub_epi32(lvl, p), a), round), 8);
-      const __m256i out = _mm256_add_epi32(p, delta);  // in [0, 255]
-      const __m128i out16 =
-          _mm_packus_epi32(_mm256_castsi256_si128(out), _mm256_extracti128_si256(out, 1));
-      _mm_storel_epi64(reinterpret_cast<__m128i*>(px + i), _mm_packus_epi16(out16, out16));
-    }
+  __m256 b[4], st[4];
+  for (int k = 0; k < 4; ++k) {
+    b[k] = _mm256_set1_ps(base[k]);
+    st[k] = _mm256_set1_ps(step[k]);
   }
-  return visited;
+  for (int i = 0; i < n; i += 8) {
+    const __m256 x = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(i)), lane);
+    __m256 d[4];
+    for (int k = 0; k < 4; ++k) d[k] = _mm256_add_ps(b[k], _mm256_mul_ps(st[k], x));
+    __m256 alpha = _mm256_min_ps(_mm256_min_ps(d[0], d[1]), _mm256_min_ps(d[2], d[3]));
+    alpha = _mm256_min_ps(_mm256_max_ps(alpha, zero), one);
+    __m256i a = _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(alpha, scale), half));
+    const __m256i inside = _mm256_cmpgt_epi32(_mm256_set1_epi32(n - i), lane_i);
+    a = _mm256_and_si256(a, inside);
+    const __m256i p =
+        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(px + i)));
+    const __m256i delta = _mm256_srai_epi32(
+        _mm256_add_epi32(_mm256_mullo_epi32(_mm256_sub_epi32(lvl, p), a), round), 8);
+    const __m256i out = _mm256_add_epi32(p, delta);  // in [0, 255]
+    const __m128i out16 =
+        _mm_packus_epi32(_mm256_castsi256_si128(out), _mm256_extracti128_si256(out, 1));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(px + i), _mm_packus_epi16(out16, out16));
+  }
 }
-#endif
 
-#ifdef BEVSIM_BEV_X86
 // Sixteen pixels at a time with masked byte loads and stores, so that a row of up to 16 pixels
 // (most of an actor's) is one step.
-__attribute__((target("avx512f,avx512bw,avx512vl"))) int fill_quad_avx512(const QuadCoverage& q,
-                                                                          std::uint8_t level,
-                                                                          std::uint8_t* plane,
-                                                                          int width, int* span_lo,
-                                                                          int* span_hi) {
+__attribute__((target("avx512f,avx512bw,avx512vl"))) void blend_row_avx512(std::uint8_t* px, int n,
+                                                                           const float base[4],
+                                                                           const float step[4],
+                                                                           std::uint8_t level) {
   const __m512 lane = _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
   const __m512 scale = _mm512_set1_ps(256.0f), half = _mm512_set1_ps(0.5f);
   const __m512i lvl = _mm512_set1_epi32(level), round = _mm512_set1_epi32(128);
+  __m512 b[4], st[4];
+  for (int k = 0; k < 4; ++k) {
+    b[k] = _mm512_set1_ps(base[k]);
+    st[k] = _mm512_set1_ps(step[k]);
+  }
+  for (int i = 0; i < n; i += 16) {
+    const __mmask16 inside = static_cast<__mmask16>(n - i >= 16 ? 0xffff : (1u << (n - i)) - 1u);
+    const __m512 x = _mm512_add_ps(_mm512_set1_ps(static_cast<float>(i)), lane);
+    __m512 d[4];
+    for (int k = 0; k < 4; ++k) d[k] = _mm512_add_ps(b[k], _mm512_mul_ps(st[k], x));
+    __m512 alpha = _mm512_min_ps(_mm512_min_ps(d[0], d[1]), _mm512_min_ps(d[2], d[3]));
+    alpha = _mm512_min_ps(_mm512_max_ps(alpha, zero), one);
+    const __m512i a = _mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(alpha, scale), half));
+    const __m512i p = _mm512_cvtepu8_epi32(_mm_maskz_loadu_epi8(inside, px + i));
+    const __m512i delta = _mm512_srai_epi32(
+        _mm512_add_epi32(_mm512_mullo_epi32(_mm512_sub_epi32(lvl, p), a), round), 8);
+    _mm_mask_storeu_epi8(px + i, inside, _mm512_cvtepi32_epi8(_mm512_add_epi32(p, delta)));
+  }
+}
+#endif
+
+using BlendRowFn = void (*)(std::uint8_t*, int, const float[4], const float[4], std::uint8_t);
+
+// The rows of the quad that it covers: each row's span is recorded and BlendRow blends it.
+// Returns the pixels visited. Inlined into each fill_quad_<isa>, so that the row body is too.
+template <BlendRowFn BlendRow>
+__attribute__((always_inline)) inline int fill_rows(const QuadCoverage& q, std::uint8_t level, std::uint8_t* plane,
+                                                    int width, int* span_lo, int* span_hi) {
   int visited = 0;
   for (int v = q.v0; v <= q.v1; ++v) {
     int ua, ub;
@@ -511,28 +508,26 @@ __attribute__((target("avx512f,avx512bw,avx512vl"))) int fill_quad_avx512(const 
     span_hi[v] = std::max(span_hi[v], ub);
     float base[4], step[4];
     row_start(q, v, ua, base, step);
-    __m512 b[4], st[4];
-    for (int k = 0; k < 4; ++k) {
-      b[k] = _mm512_set1_ps(base[k]);
-      st[k] = _mm512_set1_ps(step[k]);
-    }
-    std::uint8_t* px = plane + static_cast<std::size_t>(v) * width + ua;
-    const int n = ub - ua + 1;
-    for (int i = 0; i < n; i += 16) {
-      const __mmask16 inside = static_cast<__mmask16>(n - i >= 16 ? 0xffff : (1u << (n - i)) - 1u);
-      const __m512 x = _mm512_add_ps(_mm512_set1_ps(static_cast<float>(i)), lane);
-      __m512 d[4];
-      for (int k = 0; k < 4; ++k) d[k] = _mm512_add_ps(b[k], _mm512_mul_ps(st[k], x));
-      __m512 alpha = _mm512_min_ps(_mm512_min_ps(d[0], d[1]), _mm512_min_ps(d[2], d[3]));
-      alpha = _mm512_min_ps(_mm512_max_ps(alpha, zero), one);
-      const __m512i a = _mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(alpha, scale), half));
-      const __m512i p = _mm512_cvtepu8_epi32(_mm_maskz_loadu_epi8(inside, px + i));
-      const __m512i delta = _mm512_srai_epi32(
-          _mm512_add_epi32(_mm512_mullo_epi32(_mm512_sub_epi32(lvl, p), a), round), 8);
-      _mm_mask_storeu_epi8(px + i, inside, _mm512_cvtepi32_epi8(_mm512_add_epi32(p, delta)));
-    }
+    BlendRow(plane + static_cast<std::size_t>(v) * width + ua, ub - ua + 1, base, step, level);
   }
   return visited;
+}
+
+int fill_quad_scalar(const QuadCoverage& q, std::uint8_t level, std::uint8_t* plane, int width, int* span_lo,
+                     int* span_hi) {
+  return fill_rows<blend_row_scalar>(q, level, plane, width, span_lo, span_hi);
+}
+
+#ifdef BEVSIM_BEV_X86
+__attribute__((target("avx2"))) int fill_quad_avx2(const QuadCoverage& q, std::uint8_t level, std::uint8_t* plane,
+                                                   int width, int* span_lo, int* span_hi) {
+  return fill_rows<blend_row_avx2>(q, level, plane, width, span_lo, span_hi);
+}
+
+__attribute__((target("avx512f,avx512bw,avx512vl"))) int fill_quad_avx512(const QuadCoverage& q, std::uint8_t level,
+                                                                          std::uint8_t* plane, int width,
+                                                                          int* span_lo, int* span_hi) {
+  return fill_rows<blend_row_avx512>(q, level, plane, width, span_lo, span_hi);
 }
 #endif
 

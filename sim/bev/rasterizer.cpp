@@ -515,6 +515,10 @@ BevRasterizer::BevRasterizer(const RoadMap& map, const BevConfig& config) : conf
   const std::size_t plane = static_cast<std::size_t>(config_.width_px) * config_.height_px;
   planes_[Bev::kRoad].assign(plane, 0);
   for (int c : {Bev::kActors, Bev::kSignals}) planes_[c].assign(plane + bev_detail::kPlanePad, 0);
+  for (DynSpans& spans : spans_) {  // nothing painted yet
+    spans.lo.assign(config_.height_px, config_.width_px);
+    spans.hi.assign(config_.height_px, -1);
+  }
   visit_stamp_.assign(map_->elements.size(), 0);
   if (config_.env_source == BevEnvSource::tiles) {
     // The mosaic needs as many tiles a side as the view's rotated footprint can touch: its
@@ -826,14 +830,10 @@ void BevRasterizer::draw_dyn(const Frame& frame, const Pose& ego_pose) {
   for (int c : {Bev::kActors, Bev::kSignals}) {
     std::vector<std::uint8_t>& plane = planes_[c];
     DynSpans& spans = spans_[c - 1];
-    if (spans.lo.size() != static_cast<std::size_t>(h)) {
-      std::fill(plane.begin(), plane.end(), 0);
-    } else {
-      for (int v = 0; v < h; ++v)
-        if (spans.lo[v] <= spans.hi[v])
-          std::memset(plane.data() + static_cast<std::size_t>(v) * w + spans.lo[v], 0,
-                      static_cast<std::size_t>(spans.hi[v] - spans.lo[v] + 1));
-    }
+    for (int v = 0; v < h; ++v)
+      if (spans.lo[v] <= spans.hi[v])
+        std::memset(plane.data() + static_cast<std::size_t>(v) * w + spans.lo[v], 0,
+                    static_cast<std::size_t>(spans.hi[v] - spans.lo[v] + 1));
     spans.lo.assign(h, w);
     spans.hi.assign(h, -1);
   }

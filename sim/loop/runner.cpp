@@ -108,12 +108,15 @@ class ClosedLoopPass {
  public:
   ClosedLoopPass(const Scenario& scenario, int seed, Policy& policy, const RunOptions& options,
                  const ReferenceRun& reference, ScenarioResult& result)
-      : scenario_(scenario), policy_(policy), options_(options), reference_(reference), result_(result),
+      : scenario_(scenario), policy_(policy), reference_policy_(dynamic_cast<ReferencePolicy*>(&policy)),
+        options_(options), reference_(reference), result_(result),
         world_(scenario, seed, make_sumo_options(options)),
         scorer_(world_.road_map(), reference_polyline(reference)),
         limits_(options.limits ? *options.limits : limits_for(world_.ego_dynamics())) {
     if (const std::string why = limits_.validate(); !why.empty())
       throw Error("scenario " + scenario.name + ": the ego's planner " + why);
+    request_.dt_s = kDecisionDt;
+    request_.limits = limits_;
   }
 
   void run() {
@@ -188,8 +191,8 @@ class ClosedLoopPass {
     Decision decision;
     try {
       // Only a ReferencePolicy sees the reference pass (the logged future).
-      if (auto* follower = dynamic_cast<ReferencePolicy*>(&policy_))
-        decision = follower->decide_on_reference(input, reference_.frames);
+      if (reference_policy_)
+        decision = reference_policy_->decide_on_reference(input, reference_.frames);
       else
         decision = policy_.decide(input);
       check_decision(decision);
@@ -239,15 +242,13 @@ class ClosedLoopPass {
   // Returns true when the ego brakes instead (the planner's fallback or an invalid request).
   bool plan_from_decision(long k, const Decision& decision) {
     const Pose ego = history_.back().ego.pose;
-    planner::PlanRequest request;
+    planner::PlanRequest& request = request_;
     double theta = 0.0;
     Eigen::Vector2d a0;
     ego_state(k, request.p0, request.v0, a0, theta);
     request.a0 = a0;  // fixed, so that consecutive plans join with continuous acceleration
     request.theta0 = theta;
-    request.dt_s = kDecisionDt;
-    request.limits = limits_;
-    request.waypoints.reserve(decision.waypoints_ego.size());
+    request.waypoints.clear();
     for (const Vec2& w : decision.waypoints_ego) request.waypoints.push_back(world_from_body(ego, w));
     planner::PlanResult plan = planner_.plan(request);
     if (!plan.valid()) {
@@ -350,6 +351,7 @@ class ClosedLoopPass {
 
   const Scenario& scenario_;
   Policy& policy_;
+  ReferencePolicy* const reference_policy_;  // policy_, when it follows the reference, else null
   const RunOptions& options_;
   const ReferenceRun& reference_;
   ScenarioResult& result_;
@@ -357,6 +359,7 @@ class ClosedLoopPass {
   Scorer scorer_;
   const planner::Limits limits_;
   planner::Planner planner_;
+  planner::PlanRequest request_;  // reused by every decision: its limits and fallbacks are set once
   planner::Trajectory trajectory_;
   PlannerRecord planner_record_;
   long brake_run_ = 0;  // consecutive decisions so far that ended in braking

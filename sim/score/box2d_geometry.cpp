@@ -85,22 +85,32 @@ bool circles_meet(const Vec2& dc, const Vec2& v, double r, double horizon_s) {
 
 double footprint_contact_margin_m() { return 2.0 * b2_polygonRadius; }
 
+namespace {
+
+// The two footprints in the frame of a's pose: a's shape at the identity, b's shape and where it is.
+struct FootprintPair {
+  b2PolygonShape a, b;
+  b2Transform identity, b_in_a;
+  FootprintPair(const Actor& first, const Actor& second) {
+    check_actor(first, "actor");
+    check_actor(second, "actor");
+    a = box_shape(first);
+    b = box_shape(second);
+    identity.SetIdentity();
+    b_in_a = relative_transform(first.pose, second.pose);
+  }
+};
+
+}  // namespace
+
 bool footprints_overlap(const Actor& a, const Actor& b) {
-  check_actor(a, "actor");
-  check_actor(b, "actor");
-  const b2PolygonShape sa = box_shape(a), sb = box_shape(b);
-  b2Transform identity;
-  identity.SetIdentity();
-  return b2TestOverlap(&sa, 0, &sb, 0, identity, relative_transform(a.pose, b.pose));
+  const FootprintPair p(a, b);
+  return b2TestOverlap(&p.a, 0, &p.b, 0, p.identity, p.b_in_a);
 }
 
 double footprint_distance(const Actor& a, const Actor& b) {
-  check_actor(a, "actor");
-  check_actor(b, "actor");
-  const b2PolygonShape sa = box_shape(a), sb = box_shape(b);
-  b2Transform identity;
-  identity.SetIdentity();
-  return distance_between(sa, identity, sb, relative_transform(a.pose, b.pose));
+  const FootprintPair p(a, b);
+  return distance_between(p.a, p.identity, p.b, p.b_in_a);
 }
 
 // ---- ActorContacts --------------------------------------------------------------------------

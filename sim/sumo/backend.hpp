@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "sim/sumo/backend_api.hpp"
@@ -145,10 +146,7 @@ class Backend final : public SumoBackend {
     }
     // Lane changes take time (docs/DESIGN.md, "SUMO settings that bevsim owns"), unless the
     // scenario picks its own lane-change model.
-    const auto has_arg = [&](const char* name) {
-      return std::find(scenario.sumo_args.begin(), scenario.sumo_args.end(), name) != scenario.sumo_args.end();
-    };
-    if (!has_arg("--lanechange.duration") && !has_arg("--lateral-resolution")) {
+    if (!scenario.sets_sumo_option("--lanechange.duration") && !scenario.sets_sumo_option("--lateral-resolution")) {
       args.push_back("--lanechange.duration");
       args.push_back(fmt(kLaneChangeDurationS));
     }
@@ -227,7 +225,7 @@ class Backend final : public SumoBackend {
           }
           place(a.id, a.pose, vehicle_geometry(a.id).first);
         } else if (in_persons.count(a.id)) {
-          const Vec2 front = sumo_front_from_pose(a.pose, sumo_api::Person::getLength(a.id));
+          const Vec2 front = sumo_front_from_pose(a.pose, person_geometry(a.id).first);
           sumo_api::Person::moveToXY(a.id, "", front.x(), front.y(), sumo_angle_from_yaw(a.pose.yaw), 2);
         } else {
           missing.push_back(a.id);
@@ -266,13 +264,19 @@ class Backend final : public SumoBackend {
     return out;
   }
 
-  // Length and width never change for a vehicle, so they are read once.
+  // Length and width never change for a vehicle or a person, so they are read once.
   const std::pair<double, double>& vehicle_geometry(const std::string& id) const {
     auto it = geometry_.find(id);
     if (it == geometry_.end()) {
       it = geometry_.emplace(id, std::make_pair(sumo_api::Vehicle::getLength(id), sumo_api::Vehicle::getWidth(id))).first;
       kinds_.emplace(id, kind_from_vclass(sumo_api::Vehicle::getVehicleClass(id)));
     }
+    return it->second;
+  }
+  const std::pair<double, double>& person_geometry(const std::string& id) const {
+    auto it = person_geometry_.find(id);
+    if (it == person_geometry_.end())
+      it = person_geometry_.emplace(id, std::make_pair(sumo_api::Person::getLength(id), sumo_api::Person::getWidth(id))).first;
     return it->second;
   }
 
@@ -294,8 +298,7 @@ class Backend final : public SumoBackend {
     Actor a;
     a.id = id;
     a.kind = ActorKind::pedestrian;
-    a.length = sumo_api::Person::getLength(id);
-    a.width = sumo_api::Person::getWidth(id);
+    std::tie(a.length, a.width) = person_geometry(id);
     const libsumo::TraCIPosition p = sumo_api::Person::getPosition(id);
     a.pose = pose_from_sumo(p.x, p.y, sumo_api::Person::getAngle(id), a.length);
     a.speed = sumo_api::Person::getSpeed(id);
@@ -408,6 +411,7 @@ class Backend final : public SumoBackend {
   std::set<std::string> replayed_;
   mutable std::map<std::string, std::pair<double, double>> geometry_;
   mutable std::map<std::string, ActorKind> kinds_;
+  mutable std::map<std::string, std::pair<double, double>> person_geometry_;  // persons' ids are their own
   long ticks_ = 0;
   bool ego_present_ = false;
 };

@@ -50,7 +50,15 @@ std::string read_file(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream ss;
+  const auto size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
+  if (!ec && size > 0) {  // a file with a size: one read into a string of that size
+    std::string text(size, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    if (in.bad()) throw Error(path + ": cannot read: " + std::strerror(errno));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    return text;
+  }
+  std::ostringstream ss;  // empty, or a pipe or a device: read as a stream
   ss << in.rdbuf();
   if (in.bad()) throw Error(path + ": cannot read: " + std::strerror(errno));
   return ss.str();

@@ -192,6 +192,10 @@ ResultsDocument results_from_json(const nlohmann::json& doc, const std::string& 
   return out;
 }
 
+std::string trajectory_file(const std::string& scenario_name, int seed) {
+  return "trajectories/" + scenario_name + "-s" + std::to_string(seed) + ".json";
+}
+
 nlohmann::json read_json_file(const std::string& path, const std::string& what) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw Error(path + ": " + what + " not found");

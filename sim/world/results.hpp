@@ -65,6 +65,10 @@ ResultsDocument results_from_json(const nlohmann::json& doc, const std::string& 
 // ("baseline", "results file"): missing, a folder, unreadable, or not JSON.
 nlohmann::json read_json_file(const std::string& path, const std::string& what);
 
+// Where a run's folder keeps the ego paths of one scenario run, relative to the folder:
+// trajectories/<name>-s<seed>.json.
+std::string trajectory_file(const std::string& scenario_name, int seed);
+
 // Rounds to 1e-9 so that printed values do not carry floating-point noise from the last bits.
 double round_metric(double v);
 

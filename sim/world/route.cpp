@@ -122,13 +122,9 @@ RoutePath build_route_path(const RoadMap& map, const std::vector<std::string>& r
     }
   }
   RoutePath path;
-  auto append_lane = [&](std::size_t li, double skip_m) {
+  auto append_lane = [&](std::size_t li) {
     const Lane& lane = map.lanes[li];
-    double walked = 0.0;
-    for (std::size_t i = 0; i < lane.centreline.size(); ++i) {
-      if (i > 0) walked += (lane.centreline[i] - lane.centreline[i - 1]).norm();
-      if (walked < skip_m && i + 1 < lane.centreline.size()) continue;
-      const Vec2 p = lane.centreline[i];
+    for (const Vec2& p : lane.centreline) {
       if (!path.points.empty() && (p - path.points.back()).norm() < 0.05) {
         // The lane starts where the previous one ended: the segment from that shared point on
         // belongs to this lane, and so does its speed limit.
@@ -160,7 +156,7 @@ RoutePath build_route_path(const RoadMap& map, const std::vector<std::string>& r
   };
   if (current == SIZE_MAX) return path;
   // The whole lane the ego is on, from its start, so that the ego's projection is inside it.
-  append_lane(current, 0.0);
+  append_lane(current);
   for (std::size_t e = edge_pos; e + 1 < route.size(); ++e) {
     std::vector<std::size_t> chain = chain_to_edge(map, current, route[e + 1]);
     if (chain.empty()) {
@@ -187,7 +183,7 @@ RoutePath build_route_path(const RoadMap& map, const std::vector<std::string>& r
       }
     }
     if (chain.empty()) break;  // the route cannot be followed further on this map
-    for (std::size_t li : chain) append_lane(li, 0.0);
+    for (std::size_t li : chain) append_lane(li);
     current = chain.back();
   }
   return path;

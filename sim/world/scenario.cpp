@@ -122,6 +122,13 @@ std::vector<std::string> YamlReader::strings(const std::string& key,
   return out;
 }
 
+std::string sumo_option_name(const std::string& arg) { return arg.substr(0, arg.find('=')); }
+
+bool Scenario::sets_sumo_option(const std::string& name) const {
+  return std::any_of(sumo_args.begin(), sumo_args.end(),
+                     [&](const std::string& arg) { return sumo_option_name(arg) == name; });
+}
+
 namespace {
 
 using Reader = YamlReader;
@@ -253,7 +260,7 @@ Scenario read_scenario(const std::string& path, const YAML::Node& root) {
   }
   s.sumo_args = r.strings("sumo_args", "sumo_args");
   for (const std::string& arg : s.sumo_args)
-    if (owned_sumo_options().count(arg.substr(0, arg.find('='))))
+    if (owned_sumo_options().count(sumo_option_name(arg)))
       r.fail(r.at("sumo_args"), "sumo_args", "`" + arg + "` is set by bevsim itself");
   if (!s.ego.existing) check_ego_edges(r, s.ego, s.network);
   try {
@@ -309,7 +316,7 @@ void Scenario::validate() const {
   if (ego.id.empty()) bad("ego.id", "must not be empty");
   if (seed < 0) bad("seed", "must be >= 0");
   for (const std::string& arg : sumo_args)
-    if (owned_sumo_options().count(arg.substr(0, arg.find('='))))
+    if (owned_sumo_options().count(sumo_option_name(arg)))
       bad("sumo_args", "`" + arg + "` is set by bevsim itself");
 }
 

@@ -53,7 +53,12 @@ struct Scenario {
 
   // Throws bevsim::Error naming the file and field of the first problem.
   void validate() const;
+  // True when sumo_args sets the SUMO option `name` ("--x", as "--x v" or "--x=v").
+  bool sets_sumo_option(const std::string& name) const;
 };
+
+// The option name of a SUMO argument: "--x=v" and "--x" are both "--x".
+std::string sumo_option_name(const std::string& arg);
 
 // One unit of work: a scenario with the seed to run it under.
 struct SuiteItem {

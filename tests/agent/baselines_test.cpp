@@ -16,6 +16,7 @@
 #include "agent/baselines.hpp"
 #include "sim/world/policy.hpp"
 #include "sim/world/world.hpp"
+#include "tests/support/policy_scene.hpp"
 
 namespace bevsim::agent {
 namespace {
@@ -79,19 +80,7 @@ Pose drifted(const Pose& p) {
   return {q.x(), q.y(), wrap_angle(p.yaw + 0.3)};
 }
 
-struct LoopState {
-  std::deque<Frame> history;
-  RoadMap map;
-  std::vector<std::string> route;
-  PolicyInput input(long tick) {
-    PolicyInput in;
-    in.history = &history;
-    in.map = &map;
-    in.ego_route = &route;
-    in.tick = tick;
-    return in;
-  }
-};
+using LoopState = test::PolicyScene;
 
 LoopState loop_with_ego(const Pose& ego_pose, double speed = 6.0) {
   LoopState s;
@@ -263,13 +252,10 @@ TEST(ReferencePolicies, PlainDecideIsInvalid) {
   }
 }
 
-TEST(LoggedFutureEgo, DefaultFrameIsTheLoggedEgoOfTickK) {
+TEST(LoggedFutureEgo, IsInTheFrameOfTheLoggedEgoOfTickK) {
   const std::vector<Frame> ref = reference_log();
   const std::vector<Vec2> a = logged_future_ego(ref, 7);
-  const std::vector<Vec2> b = logged_future_ego(ref, 7, ref[7].ego.pose);
   ASSERT_EQ(a.size(), static_cast<std::size_t>(kDecisionSteps));
-  ASSERT_EQ(b.size(), a.size());
-  for (int i = 0; i < kDecisionSteps; ++i) EXPECT_EQ(a[i], b[i]);
   // Exact geometry of a chord: waypoint i is 2 R sin(θ/2) from the ego, at angle θ/2 to its
   // heading, with θ = (i + 1) · 0.02 rad.
   for (int i = 0; i < kDecisionSteps; ++i) {

@@ -19,6 +19,7 @@
 #include "sim/world/error.hpp"
 #include "sim/world/policy.hpp"
 #include "sim/world/world.hpp"
+#include "tests/support/policy_scene.hpp"
 
 namespace bevsim::agent {
 namespace {
@@ -65,25 +66,15 @@ Actor ego_at(double y, double speed) {
 }
 
 // A world to decide in: the map, the route, and a one-frame history.
-struct Scene {
-  RoadMap map = straight_road();
-  std::vector<std::string> route = {"A", "B"};
-  std::deque<Frame> history;
-
+struct Scene : test::PolicyScene {
   explicit Scene(const Actor& ego) {
+    map = straight_road();
+    route = {"A", "B"};
     Frame f;
     f.ego = ego;
     history.push_back(f);
   }
   Frame& now() { return history.back(); }
-  PolicyInput input(long tick = 0) {
-    PolicyInput in;
-    in.history = &history;
-    in.map = &map;
-    in.ego_route = &route;
-    in.tick = tick;
-    return in;
-  }
 };
 
 Decision decide_once(Scene& scene, IdmParams params = {}) {

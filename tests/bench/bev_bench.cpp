@@ -72,6 +72,17 @@ std::vector<Pose> approach_poses() {
   return poses;
 }
 
+// Renders `frame` with the ego at each of `poses` in turn, one full BEV per iteration.
+void full_at_poses(benchmark::State& state, BevRasterizer& r, Frame f, const std::vector<Pose>& poses) {
+  Bev out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    f.ego.pose = poses[i++ % poses.size()];
+    r.full(f, f.ego.pose, out);
+    benchmark::DoNotOptimize(out.data.data());
+  }
+}
+
 void report(benchmark::State& state, const BevRasterizer& r) {
   state.counters["actors"] = static_cast<double>(scene().frame.actors.size());
   state.counters["map_elems"] = r.last_stats().map_elements_drawn;
@@ -81,15 +92,7 @@ void report(benchmark::State& state, const BevRasterizer& r) {
 
 void BM_BevFull(benchmark::State& state) {
   BevRasterizer r(scene().map);
-  Frame f = scene().frame;
-  const std::vector<Pose> poses = approach_poses();
-  Bev out;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    f.ego.pose = poses[i++ % poses.size()];
-    r.full(f, f.ego.pose, out);
-    benchmark::DoNotOptimize(out.data.data());
-  }
+  full_at_poses(state, r, scene().frame, approach_poses());
   report(state, r);
 }
 BENCHMARK(BM_BevFull)->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", min_of);
@@ -372,13 +375,7 @@ void BM_BevNetworkSize(benchmark::State& state) {
   }
   std::vector<Pose> poses;
   for (int i = 0; i < 64; ++i) poses.push_back({f.ego.pose.x + 1.5 * i, f.ego.pose.y, 0.0});
-  Bev out;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    f.ego.pose = poses[i++ % poses.size()];
-    r.full(f, f.ego.pose, out);
-    benchmark::DoNotOptimize(out.data.data());
-  }
+  full_at_poses(state, r, f, poses);
   state.counters["lanes"] = static_cast<double>(map.lanes.size());
   state.counters["map_elems"] = r.last_stats().map_elements_drawn;
   state.SetComplexityN(km2);

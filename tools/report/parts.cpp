@@ -16,17 +16,6 @@
 namespace bevsim::tools::report_detail {
 namespace fs = std::filesystem;
 
-json parse_json_file(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw Error(path + ": " + what + " not found");
-  const std::string text = read_file(path);
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw Error(path + ": " + what + " is not valid JSON: " + e.what());
-  }
-}
-
 std::string number_text(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.10g", round_metric(v));
@@ -70,8 +59,7 @@ std::string column_title(std::size_t c) {
 }
 
 std::string trace_path(const std::string& results_path, const std::string& name, int seed) {
-  return (fs::path(results_path).parent_path() / "trajectories" / (name + "-s" + std::to_string(seed) + ".json"))
-      .string();
+  return (fs::path(results_path).parent_path() / trajectory_file(name, seed)).string();
 }
 
 std::vector<Vec2> read_path(const json& j, const std::string& field, const std::string& where) {

@@ -15,8 +15,6 @@ namespace bevsim::tools::report_detail {
 
 using nlohmann::json;
 
-// Reads and parses a JSON file; errors name `path` and `what` ("results file", ...).
-json parse_json_file(const std::string& path, const std::string& what);
 // A metric value as text, rounded like results.json.
 std::string number_text(double v);
 // A CSV field, quoted when it holds a comma, quote or newline.
