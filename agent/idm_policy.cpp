@@ -46,7 +46,8 @@ Decision IdmPolicy::decide(const PolicyInput& input) {
   auto near = have_path_ ? path_.project(ego.pose.position(), last_s_ - 20.0, last_s_ + 60.0)
                          : std::pair<double, double>{0.0, 1e9};
   if (!have_path_ || std::abs(near.second) > 4.0) {
-    path_ = build_route_path(*input.map, *input.ego_route, ego.pose);
+    // The lanes' polylines with their corners rounded, so that the waypoints turn as a car can.
+    path_ = smooth_corners(build_route_path(*input.map, *input.ego_route, ego.pose));
     have_path_ = path_.points.size() >= 2;
     if (have_path_) near = path_.project(ego.pose.position());
   }
@@ -113,7 +114,8 @@ Decision IdmPolicy::decide(const PolicyInput& input) {
   double s = s0, v = ego.speed, gap = lead_gap;
   const double dt = kDecisionDt;
   for (int k = 0; k < kDecisionSteps; ++k) {
-    const double v0 = params_.desired_speed_mps > 0.0 ? params_.desired_speed_mps : path_.speed_limit_at(s);
+    const double v0 = params_.desired_speed_mps > 0.0 ? params_.desired_speed_mps
+                                                      : path_.speed_limit_ahead(s, params_.comfort_decel_mps2);
     double accel = params_.max_accel_mps2 * (1.0 - std::pow(v / std::max(v0, 0.1), params_.exponent));
     if (std::isfinite(gap)) {
       const double dv = v - lead_speed;

@@ -40,6 +40,18 @@ double RoutePath::speed_limit_at(double s) const {
   return limits[i];
 }
 
+double RoutePath::speed_limit_ahead(double s, double decel) const {
+  double v = speed_limit_at(s);
+  for (auto it = std::upper_bound(arc.begin(), arc.end(), s); it != arc.end(); ++it) {
+    const std::size_t i = static_cast<std::size_t>(it - arc.begin());
+    if (i >= limits.size()) break;
+    const double reach = 2.0 * decel * (*it - s);
+    if (reach >= v * v) break;  // no limit from here on can be lower than v after braking
+    v = std::min(v, std::sqrt(limits[i] * limits[i] + reach));
+  }
+  return v;
+}
+
 std::pair<double, double> RoutePath::project(const Vec2& p, double s_min, double s_max) const {
   double best_d2 = std::numeric_limits<double>::infinity(), best_s = 0.0, best_lat = 0.0;
   // Segments are sorted by arc length: start at the first one that ends after s_min.
@@ -187,6 +199,34 @@ RoutePath build_route_path(const RoadMap& map, const std::vector<std::string>& r
     current = chain.back();
   }
   return path;
+}
+
+RoutePath smooth_corners(const RoutePath& path, int passes, double max_cut_m) {
+  RoutePath out = path;
+  for (int pass = 0; pass < passes && out.points.size() >= 3; ++pass) {
+    const RoutePath in = std::move(out);
+    out = RoutePath{};
+    auto add = [&](const Vec2& p, std::size_t segment) {
+      out.arc.push_back(out.points.empty() ? 0.0 : out.arc.back() + (p - out.points.back()).norm());
+      out.points.push_back(p);
+      out.lane_of_point.push_back(in.lane_of_point[segment]);
+      out.limits.push_back(in.limits[segment]);
+    };
+    const std::size_t n = in.points.size();
+    add(in.points.front(), 0);
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const Vec2 a = in.points[i], b = in.points[i + 1];
+      const double length = (b - a).norm();
+      if (length < 1e-9) continue;
+      const Vec2 cut = (b - a) * (std::min(0.25 * length, max_cut_m) / length);
+      if (i > 0) add(a + cut, i);          // the corner at a is cut
+      if (i + 2 < n) add(b - cut, i);      // and the one at b
+    }
+    add(in.points.back(), n - 2);
+  }
+  for (const auto& [lane, s_end] : path.lane_ends)
+    out.lane_ends.emplace_back(lane, out.project(path.point_at(s_end), s_end - 30.0, s_end + 30.0).first);
+  return out;
 }
 
 std::vector<std::string> route_from_positions(const RoadMap& map, const std::vector<Vec2>& positions) {

@@ -18,6 +18,11 @@ struct RoutePath {
   std::vector<std::string> lane_of_point;  // lane id each point belongs to
   std::vector<std::pair<std::string, double>> lane_ends;  // (lane id, arc at its end)
   double speed_limit_at(double s) const;
+  // m/s, the highest speed at arc length s from which every speed limit ahead can still be met
+  // braking at `decel` (m/s^2, > 0): min over the limits ahead of sqrt(limit^2 + 2 decel d), d
+  // the distance to where that limit starts. A driver who keeps to it slows for a turn (whose
+  // internal lane has a lower limit) before the turn, as SUMO's drivers do.
+  double speed_limit_ahead(double s, double decel) const;
   std::vector<double> limits;              // per point, m/s
   Vec2 point_at(double s) const;           // clamped to [0, length]
   double length() const { return arc.empty() ? 0.0 : arc.back(); }
@@ -29,6 +34,13 @@ struct RoutePath {
 // Builds the centreline path of `route` (edge ids) starting from the lane closest to `start`.
 // Lanes that the next edge cannot be reached from are left towards one that can.
 RoutePath build_route_path(const RoadMap& map, const std::vector<std::string>& route, const Pose& start);
+
+// `path` with its corners rounded: `passes` rounds of corner cutting (Chaikin's, each segment
+// cut at both ends by a quarter of its length but at most max_cut_m), so that a path through a
+// junction, whose lanes are polylines of a few points, turns smoothly instead of kinking at
+// every vertex. Points keep the lane and speed limit of the segment they lie on; lane ends are
+// moved to the projection of where they were.
+RoutePath smooth_corners(const RoutePath& path, int passes = 2, double max_cut_m = 2.0);
 
 // The edges a driven path runs along (the closest drivable, non-internal lane of each position,
 // consecutive repeats removed): a navigation route for logs, which carry positions, not routes.

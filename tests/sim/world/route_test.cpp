@@ -273,5 +273,63 @@ TEST(RouteFromPositions, RemovesOnlyConsecutiveRepeats) {
   EXPECT_TRUE(route_from_positions(map, {{500.0, 500.0}}).empty());
 }
 
+// The path of the map above from E0_0's start: E0 (13.89 m/s) to s = 100, the junction
+// (8 m/s) to 110, E1 (20 m/s) on.
+TEST(SpeedLimitAhead, BrakesForALowerLimitAheadAtTheGivenDecel) {
+  const RoutePath path = build_route_path(two_edge_map(), {"E0", "E1"}, Pose{0.0, -1.6, 0.0});
+  const double decel = 2.0;
+  EXPECT_DOUBLE_EQ(path.speed_limit_ahead(0.0, decel), kE0Limit) << "100 m is far enough to brake to 8";
+  for (double d : {5.0, 10.0, 20.0}) {
+    const double want = std::min(kE0Limit, std::sqrt(kJunctionLimit * kJunctionLimit + 2.0 * decel * d));
+    EXPECT_NEAR(path.speed_limit_ahead(100.0 - d, decel), want, 1e-9) << d << " m before the junction";
+  }
+  EXPECT_DOUBLE_EQ(path.speed_limit_ahead(105.0, decel), kJunctionLimit) << "in the junction";
+  EXPECT_DOUBLE_EQ(path.speed_limit_ahead(120.0, decel), kE1Limit) << "a higher limit ahead does not count";
+}
+
+TEST(SmoothCorners, RoundsEveryCornerAndKeepsTheEndsLanesAndLaneEnds) {
+  const RoadMap map = two_edge_map();
+  const RoutePath path = build_route_path(map, {"E0", "E1"}, Pose{0.0, -1.6, 0.0});
+  const RoutePath smooth = smooth_corners(path);
+  ASSERT_GT(smooth.points.size(), path.points.size());
+  EXPECT_EQ(smooth.points.front(), path.points.front());
+  EXPECT_EQ(smooth.points.back(), path.points.back());
+  ASSERT_EQ(smooth.arc.size(), smooth.points.size());
+  ASSERT_EQ(smooth.lane_of_point.size(), smooth.points.size());
+  ASSERT_EQ(smooth.limits.size(), smooth.points.size());
+  // The 30 degree bend at (160, -1.6) becomes four turns (each pass splits every corner in
+  // two), each well under half of it, that stay near the original.
+  double sharpest = 0.0;
+  for (std::size_t i = 1; i + 1 < smooth.points.size(); ++i) {
+    const Vec2 a = smooth.points[i] - smooth.points[i - 1], b = smooth.points[i + 1] - smooth.points[i];
+    sharpest = std::max(sharpest, std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b))));
+  }
+  EXPECT_LT(sharpest, M_PI / 6 / 2);
+  EXPECT_GT(sharpest, 0.0);
+  int turns = 0;
+  for (std::size_t i = 1; i + 1 < smooth.points.size(); ++i) {
+    const Vec2 a = smooth.points[i] - smooth.points[i - 1], b = smooth.points[i + 1] - smooth.points[i];
+    turns += std::abs(a.x() * b.y() - a.y() * b.x()) > 1e-9 * a.norm() * b.norm();
+  }
+  EXPECT_EQ(turns, 4);
+  for (const Vec2& p : smooth.points) EXPECT_LT(std::abs(path.project(p).second), 0.5);
+  // Where the bend was rounded, the smooth path runs inside it (shorter), by centimetres.
+  EXPECT_LT(smooth.length(), path.length());
+  EXPECT_GT(smooth.length(), path.length() - 0.5);
+  // Lanes and limits follow the points: a point on E1 has E1's limit.
+  for (std::size_t i = 0; i < smooth.points.size(); ++i)
+    if (smooth.lane_of_point[i] == "E1_0") {
+      EXPECT_DOUBLE_EQ(smooth.limits[i], kE1Limit);
+    }
+  ASSERT_EQ(smooth.lane_ends.size(), path.lane_ends.size());
+  for (std::size_t i = 0; i < path.lane_ends.size(); ++i) {
+    EXPECT_EQ(smooth.lane_ends[i].first, path.lane_ends[i].first);
+    EXPECT_NEAR(smooth.lane_ends[i].second, path.lane_ends[i].second, 0.5);
+  }
+  // A straight path has no corner to cut.
+  const RoutePath straight = build_route_path(map, {"E0"}, Pose{0.0, -1.6, 0.0});
+  EXPECT_EQ(smooth_corners(straight).length(), straight.length());
+}
+
 }  // namespace
 }  // namespace bevsim
