@@ -82,7 +82,7 @@ void DatasetConfig::validate() const {
     throw Error("DatasetConfig.val_fraction: " + std::to_string(val_fraction) +
                 " is outside [0, 1]");
   for (const std::string& family : val_families)
-    if (family.empty()) throw Error("DatasetConfig.val_families: an empty family name");
+    if (family.empty()) throw Error("--val-family (DatasetConfig.val_families): an empty family name");
 }
 
 const char* to_string(Split split) { return split == Split::train ? "train" : "val"; }
@@ -191,6 +191,16 @@ Dataset Dataset::open(const std::vector<std::string>& log_paths, const DatasetCo
     }
   }
 
+  // A held-out family that no scene has is a typo: it would silently hold out nothing.
+  std::set<std::string> families;
+  for (const DatasetScene& s : impl->scenes) families.insert(scenario_family(s.meta.scenario));
+  for (const std::string& held_out : config.val_families)
+    if (!families.count(held_out)) {
+      std::string known;
+      for (const std::string& f : families) known += (known.empty() ? "" : ", ") + f;
+      throw Error("val family `" + held_out + "`: no scene of the logs is of it (their families: " + known + ")");
+    }
+
   const BevConfig bev = bev_config_for_size(config.bev_size);
   for (std::size_t n = 0; n < impl->network_paths.size(); ++n) {
     RoadMap map;
@@ -292,11 +302,16 @@ void SampleBuilder::read_window(const SampleRef& ref, std::vector<Frame>& frames
   frames.resize(count);  // keeps the frames' actor vectors from the last sample
   FrameCursor cursor =
       reader->frames(scene.meta.id, ref.end - k + 1, static_cast<std::int64_t>(count));
-  for (std::size_t i = 0; i < count; ++i)
+  for (std::size_t i = 0; i < count; ++i) {
     if (!cursor.next(frames[i]))
       throw Error(scene_label(log_path, scene.meta) + ": the log ends " +
                   std::to_string(count - i) + " frames before the end of the sample at frame " +
                   std::to_string(ref.end));
+    // Labels are "the next 40 frames"; that only means 4 s if time runs forward frame by frame.
+    if (i > 0 && !(frames[i].t > frames[i - 1].t))
+      throw Error(scene_label(log_path, scene.meta) + ": corrupt log: frame " +
+                  std::to_string(ref.end - k + 1 + static_cast<std::int64_t>(i)) + " does not come after the one before it");
+  }
 }
 
 void SampleBuilder::build(const SampleRef& ref, GptSample& out) {

@@ -93,6 +93,11 @@ GptModel GptModel::load(const std::string& path, const GptRuntime& runtime,
   } catch (const c10::Error& e) {
     rethrow_torch(path + ": corrupt checkpoint", e);
   }
+  // The checksum only proves the bytes are the ones written; a model trained into NaN (or a
+  // forged file) would make every decision a failure.
+  for (const auto& p : model.impl_->net->named_parameters())
+    if (!torch::isfinite(p.value()).all().item<bool>())
+      throw Error(path + ": weight tensor '" + p.key() + "' holds values that are not finite (NaN or inf)");
   return model;
 }
 

@@ -37,16 +37,22 @@ std::string validate(const PlanRequest& request) {
   if (m < 1) return "waypoints: need at least 1 waypoint";
   if (!finite(request.p0)) return "p0: not finite";
   if (!finite(request.v0)) return "v0: not finite";
+  // Bounds far beyond any road vehicle, so that a typo cannot ask for 10^300 samples.
+  constexpr double kMaxSpeed = 1000.0, kMaxCoordinate = 1e8, kMaxPieceS = 3600.0;
+  if (request.v0.norm() > kMaxSpeed) return "v0: faster than 1000 m/s";
+  if (request.p0.cwiseAbs().maxCoeff() > kMaxCoordinate) return "p0: farther than 1e8 m from the origin";
   if (request.a0 && !finite(*request.a0)) return "a0: not finite";
   if (request.theta0 && !std::isfinite(*request.theta0)) return "theta0: not finite";
   if (request.v_final && !finite(*request.v_final)) return "v_final: not finite";
   if (request.a_final && !finite(*request.a_final)) return "a_final: not finite";
   for (size_t i = 0; i < m; ++i) {
     if (!finite(request.waypoints[i])) return indexed("waypoints", i, "not finite");
+    if (request.waypoints[i].cwiseAbs().maxCoeff() > kMaxCoordinate)
+      return indexed("waypoints", i, "farther than 1e8 m from the origin");
   }
   if (request.durations.empty()) {
-    if (!std::isfinite(request.dt_s) || !(request.dt_s > 0.0))
-      return "dt_s: must be finite and > 0";
+    if (!std::isfinite(request.dt_s) || !(request.dt_s > 0.0) || request.dt_s > kMaxPieceS)
+      return "dt_s: must be finite, > 0 and at most 3600 s";
   } else {
     if (request.durations.size() != m) {
       std::ostringstream out;
@@ -55,7 +61,8 @@ std::string validate(const PlanRequest& request) {
     }
     for (size_t i = 0; i < m; ++i) {
       const double T = request.durations[i];
-      if (!std::isfinite(T) || !(T > 0.0)) return indexed("durations", i, "must be finite and > 0");
+      if (!std::isfinite(T) || !(T > 0.0) || T > kMaxPieceS)
+        return indexed("durations", i, "must be finite, > 0 and at most 3600 s");
     }
   }
   if (std::string why = request.limits.validate(); !why.empty()) return why;

@@ -34,7 +34,7 @@ bevsim_sim_component(bev
   SOURCES rasterizer.cpp kernels.cpp
   PUBLIC_DEPS bevsim_sim_world ${OpenCV_LIBS})
 bevsim_sim_component(score
-  SOURCES scorer.cpp box2d_geometry.cpp metrics.cpp
+  SOURCES scorer.cpp behaviour.cpp box2d_geometry.cpp metrics.cpp
   PUBLIC_DEPS bevsim_sim_world
   PRIVATE_DEPS box2d::box2d)
 bevsim_sim_component(log

@@ -11,7 +11,11 @@ target_link_libraries(bevsim_tools PUBLIC bevsim_agent bevsim_sim CLI11::CLI11 n
 
 add_executable(bevsim main.cpp
   cmd_eval_open.cpp cmd_logs.cpp cmd_plan.cpp cmd_record.cpp cmd_regress.cpp cmd_render.cpp
-  cmd_report.cpp cmd_run.cpp cmd_train.cpp)
+  cmd_report.cpp cmd_run.cpp)
+if(TARGET bevsim_agent_gpt)
+  # without libtorch there are no `train` and `predict` commands
+  target_sources(bevsim PRIVATE cmd_train.cpp cmd_predict.cpp)
+endif()
 target_link_libraries(bevsim PRIVATE bevsim_tools yaml-cpp bevsim_options)
 if(BEVSIM_WITH_MPI)
   target_link_libraries(bevsim_tools PUBLIC MPI::MPI_CXX)

@@ -87,7 +87,12 @@ class OpenLoopPredictor {
     const agent::GptOutputs out = model_->forward(sample.bev.data(), sample.motion.data(), k);
     std::vector<Vec2> w;
     const float* last = out.waypoints.data() + static_cast<std::size_t>(k - 1) * 2 * agent::kGptWaypoints;
-    for (int i = 0; i < agent::kGptWaypoints; ++i) w.emplace_back(last[2 * i], last[2 * i + 1]);
+    for (int i = 0; i < agent::kGptWaypoints; ++i) {
+      w.emplace_back(last[2 * i], last[2 * i + 1]);
+      if (!w.back().allFinite())
+        throw Error("--policy " + spec_ + ": the model's waypoint " + std::to_string(i) +
+                    " is not finite (NaN or inf); its weights or inputs are broken");
+    }
     return w;
 #else
     (void)sample;

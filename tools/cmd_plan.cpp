@@ -24,6 +24,7 @@
 #include "planner/planner.hpp"
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
+#include "sim/world/results.hpp"
 #include "tools/command.hpp"
 
 namespace bevsim::tools {
@@ -60,12 +61,7 @@ class RequestReader {
   }
 
   planner::PlanRequest read() const {
-    json doc;
-    try {
-      doc = json::parse(read_file(path_));
-    } catch (const json::parse_error& e) {
-      throw Error(path_ + ": invalid JSON: " + e.what());
-    }
+    const json doc = read_json_file(path_, "plan request");
     if (!doc.is_object()) throw Error(path_ + ": the top level must be a JSON object");
 
     planner::PlanRequest request;
@@ -110,7 +106,8 @@ class RequestReader {
           {"creep_speed", &planner::Limits::creep_speed},
       };
       const json& limits = object(doc, "limits", "limits");
-      for (const auto& [key, value] : limits.items()) {
+      for (const auto& item : limits.items()) {
+        const std::string& key = item.key();
         const std::string field = "limits." + key;
         if (key == "a_max") {
           fail(field, "no longer a limit: give accel, emergency_decel and lat_accel (m/s^2)");
@@ -122,7 +119,7 @@ class RequestReader {
           for (const auto& f : kFields) names += (names.empty() ? "" : ", ") + std::string(f.first);
           fail(field, "unknown; known: " + names);
         }
-        request.limits.*(known->second) = finite(value, field);
+        request.limits.*(known->second) = finite(item.value(), field);
       }
     }
 
@@ -157,6 +154,13 @@ int run_plan(const std::string& in_path, const std::string& out_path, double sam
     out["max_deviation"] = nullptr;
   }
   out["hard_violations"] = result.hard_knots.violations(request.limits);
+  constexpr double kMaxSamples = 1e7;
+  if (result.trajectory.duration() / sample_dt > kMaxSamples) {
+    char why[160];
+    std::snprintf(why, sizeof why, "--sample-dt: %g s over the %g s trajectory makes more than 10^7 samples", sample_dt,
+                  result.trajectory.duration());
+    throw Error(why);
+  }
   nlohmann::ordered_json samples = nlohmann::ordered_json::array();
   for (const planner::FlatState& s : result.trajectory.sample(sample_dt)) {
     samples.push_back({{"t", s.t},

@@ -48,6 +48,7 @@ nlohmann::json baseline_for_items(nlohmann::json baseline, const std::vector<Sui
 int regress_command(const RegressArgs& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   Suite suite = load_suite(args.suite);
+  check_suite_checks(suite);
   const bool sharded = !args.shard.empty();
   if (sharded) suite.items = shard_items(suite.items, args.shard);
   if (args.baseline.empty())

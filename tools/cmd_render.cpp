@@ -36,6 +36,11 @@ int render_command(const RenderArgs& args) {
   options.duration_s = args.duration_s;
   const double duration_s = args.duration_s > 0 ? args.duration_s : scenario.duration_s;
   const double fps = 1.0 / (scenario.step_length_s * args.every);
+  // MPEG-4 needs a frame rate it can express as a time base; below 0.1 fps encoders refuse it.
+  if (args.video && fps < 0.1)
+    throw Error("--every: " + std::to_string(args.every) + " ticks between frames makes a " + std::to_string(fps) +
+                " fps video; with --video give at most " +
+                std::to_string(static_cast<long>(10.0 / scenario.step_length_s)) + " ticks");
 
   // The video goes to a temporary name with the same extension (the container is picked from
   // it) and is renamed into place once complete.

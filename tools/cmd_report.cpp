@@ -29,10 +29,14 @@ ScenarioSet scenario_set(const ReportInput& in) {
 // Loads every input (so that a bad one stops the report before anything is written) and
 // compares their (scenario, seed) sets: a side-by-side table of runs over different scenarios
 // compares different things, so that is refused unless asked for, and then noted.
-std::vector<std::string> check_same_scenarios(const std::vector<std::string>& paths, bool allow) {
+std::vector<std::string> check_same_scenarios(const std::vector<std::string>& all_paths, bool allow) {
+  std::vector<std::string> paths;  // the results files; prediction files have no scenario rows
+  for (const std::string& path : all_paths)
+    if (!is_prediction_file(path)) paths.push_back(path);
   std::vector<ScenarioSet> sets;
   for (const std::string& path : paths) sets.push_back(scenario_set(load_report_input(path)));
   std::vector<std::string> notes;
+  if (sets.empty()) return notes;
   const ScenarioSet& first = sets.front();
   for (std::size_t i = 1; i < paths.size(); ++i) {
     const ScenarioSet& other = sets[i];
@@ -81,7 +85,8 @@ const CommandRegistration registration(
       auto args = std::make_shared<ReportArgs>();
       app.add_option("results", args->results,
                      "results.json files (one per policy), written by `bevsim run` "
-                     "or `bevsim eval-open`; all over the same scenarios")
+                     "or `bevsim eval-open`, all over the same scenarios; and prediction.json files of "
+                     "`bevsim predict` (a section each: IoU/MSE versus horizon and strips)")
           ->required();
       app.add_option("--out,-o", args->options.out_dir, "output folder")->required();
       app.add_option("--label", args->options.labels,

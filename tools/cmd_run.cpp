@@ -7,6 +7,7 @@
 #include "sim/world/io.hpp"
 #include "tools/command.hpp"
 #include "tools/common.hpp"
+#include "tools/regress.hpp"
 #include "tools/workers.hpp"
 
 namespace bevsim::tools {
@@ -30,6 +31,7 @@ struct RunArgs {
 int run_command(const RunArgs& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   Suite suite = load_suite(args.input);
+  check_suite_checks(suite);
   check_policy_options(args.policy, args.decide_every);
   if (args.seed >= 0) {
     // One seed for all: a suite's several seeds of a scenario become one item.
@@ -57,6 +59,11 @@ int run_command(const RunArgs& args) {
   workers.in_process = args.gui;
   const std::vector<ScenarioResult> results = run_suite(suite.items, args.policy, args.device, options, workers);
   const int failed = write_run_outputs(args.out, suite, policy_name, results, "run", args.policy, wall_start);
+  // The scenarios' checks are reported here; `regress` gates on them.
+  for (const ScenarioResult& r : results)
+    for (const CheckResult& c : r.checks)
+      if (!c.passed)
+        std::fprintf(stderr, "run: check failed: %s seed %d: %s\n", r.name.c_str(), r.seed, describe_check(c).c_str());
   return failed > 0 ? 2 : 0;
 }
 

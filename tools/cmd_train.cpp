@@ -275,7 +275,9 @@ const CommandRegistration registration(
       app.add_option("--loader-threads", args->loader_threads, "threads that rasterize samples")
           ->check(int_range(1, 256))->capture_default_str();
       app.add_option("--threads", args->torch_threads, "torch threads")->check(int_range(1, 1024))->capture_default_str();
-      app.add_option("--seed", args->seed, "shuffling seed")->capture_default_str();
+      app.add_option("--seed", args->seed, "shuffling seed, in [0, 2^53]")
+          ->check(int_range(0, 9007199254740992LL))
+          ->capture_default_str();
       app.add_option("--device", args->device, "cpu or cuda (with a CUDA build of libtorch)")->capture_default_str();
       return [args] { return train_command(*args); };
     });

@@ -130,6 +130,10 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const std::str
   return failed;
 }
 
+void check_suite_checks(const Suite& suite) {
+  for (const SuiteItem& item : suite.items) validate_checks(item.scenario);
+}
+
 std::vector<std::string> split_commas(const std::string& s) {
   std::vector<std::string> out;
   std::size_t start = 0;

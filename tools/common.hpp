@@ -35,6 +35,10 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const std::str
                       const std::vector<ScenarioResult>& results, const std::string& command,
                       const std::string& policy_spec, std::chrono::steady_clock::time_point wall_start);
 
+// Refuses, before anything runs, a scenario whose `checks:` name a metric key that a closed-loop
+// result does not have (bevsim::Error "file:line: checks.<key>: why").
+void check_suite_checks(const Suite& suite);
+
 // "a.db,b.db" -> {"a.db", "b.db"} (empty items dropped), for options that take several files.
 std::vector<std::string> split_commas(const std::string& s);
 

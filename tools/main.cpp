@@ -134,11 +134,12 @@ void add_device_option(CLI::App& app, std::string& device, const std::string& wh
   app.add_option("--device", device, what + ": cpu, cuda or cuda:N")
       ->check(CLI::Validator(
           [](std::string& text) -> std::string {
-            const bool cuda_n = text.rfind("cuda:", 0) == 0 && text.size() > 5 &&
+            // N up to 4 digits: no machine has more GPUs, and a longer number would overflow.
+            const bool cuda_n = text.rfind("cuda:", 0) == 0 && text.size() > 5 && text.size() <= 9 &&
                                 text.find_first_not_of("0123456789", 5) == std::string::npos;
             return text == "cpu" || text == "cuda" || cuda_n
                        ? ""
-                       : "must be cpu, cuda or cuda:N, not `" + text + "`";
+                       : "must be cpu, cuda or cuda:N (N from 0 to 9999), not `" + text + "`";
           },
           "cpu|cuda|cuda:N"))
       ->capture_default_str();

@@ -3,6 +3,7 @@
 #
 #   tools/make-scenarios.sh library             # the bundled library under scenarios/ (committed)
 #   tools/make-scenarios.sh family DIR SEED N   # N random networks + traffic under DIR, from SEED
+#   tools/make-scenarios.sh paper4 DIR SEED N   # N of the paper's four prediction scenarios, checks included
 #   tools/make-scenarios.sh osm DIR SEED N [OSMDIR]  # N scenarios on real OpenStreetMap networks
 #   tools/make-scenarios.sh osm-extract IN.osm[.gz|.bz2] OUT.osm.xz  # road-only OSM extract to ship
 #
@@ -38,6 +39,15 @@ peds() {  # peds NET OUT SEED PERIOD END
     --min-distance 50 >/dev/null
 }
 
+# A straight road of two edges (one a way) with traffic that runs the length of its own edge.
+straight_road() {  # straight_road NET TRIPS LENGTH LANES SPEED SEED PERIOD
+  netgenerate --grid --grid.x-number=2 --grid.y-number=1 --grid.x-length="$3" -L "$4" -S "$5" \
+    --no-turnarounds true -o "$1" >/dev/null
+  trips "$1" "$2" "$6" "$7" 600 veh --allow-fringe --min-distance 0
+  # Both edges are dead ends at both nodes: every trip runs the length of its own edge.
+  sed -i -E 's/from="([^"]+)" to="[^"]+"/from="\1" to="\1"/' "$2"
+}
+
 library() {
   local s=$here/scenarios
   # 1. Signalized 4-way intersection, 2 lanes per direction, sidewalks and crosswalks.
@@ -58,11 +68,7 @@ library() {
 
   # 3. Multi-lane straight road (1.5 km, 3 lanes each way) with dense traffic.
   mkdir -p "$s/highway"
-  netgenerate --grid --grid.x-number=2 --grid.y-number=1 --grid.x-length=1500 -L 3 -S 27.8 \
-    --no-turnarounds true -o "$s/highway/highway.net.xml" >/dev/null
-  trips "$s/highway/highway.net.xml" "$s/highway/vehicles.trips.xml" 31 0.5 600 veh --allow-fringe --min-distance 0
-  # Both edges are dead ends at both nodes: every trip runs the length of its own edge.
-  sed -i -E 's/from="([^"]+)" to="[^"]+"/from="\1" to="\1"/' "$s/highway/vehicles.trips.xml"
+  straight_road "$s/highway/highway.net.xml" "$s/highway/vehicles.trips.xml" 1500 3 27.8 31 0.5
 
   # 4. Red-light queue: the intersection network; a queue forms on the west approach, which is red
   #    for the first 42 s, and the ego arrives from the west at speed.
@@ -76,6 +82,10 @@ library() {
     echo '    <trip id="ego" depart="6.00" from="left0A0" to="A0right0" departLane="1" departSpeed="max"/>'
     echo '</routes>'
   } >"$s/redlight_queue/queue.trips.xml"
+
+  # 5. The paper's four prediction scenarios, with their checks (scenarios/suites/paper4.yaml).
+  paper4 "$s/paper4" 1 4
+  rm "$s/paper4/suite.yaml"
 }
 
 family() {  # family DIR SEED N
@@ -107,6 +117,121 @@ ego:
   id: veh10
 sumo_args: [--ignore-route-errors, "true"]
 YAML
+    echo "  - $name/$name.yaml" >>"$suite"
+  done
+  echo "seeds: [$seed]" >>"$suite"
+}
+
+# A signal program for junction A0 of a netgenerate 1x1 grid (additional file, programID
+# paper4): the west approach (edge left0A0) sees red for RED s from t = 0 (the last 3 s yellow
+# for the north-south lanes), then green for GREEN s, then yellow 3 s, and the cycle repeats.
+# The states are the ones netconvert made (a phase where the west approach is red, one where it
+# is green, and their yellows), only their order and durations are set.
+signal_program() {  # signal_program NET OUT RED GREEN
+  python3 - "$@" <<'PY'
+import sys, xml.etree.ElementTree as ET
+net, out, red, green = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4])
+root = ET.parse(net).getroot()
+west = {int(c.get("linkIndex")) for c in root.iter("connection")
+        if c.get("from") == "left0A0" and c.get("tl") == "A0" and c.get("linkIndex")}
+phases = [p.get("state") for p in root.find("tlLogic[@id='A0']").iter("phase")]
+go = lambda s: any(s[i] in "Gg" for i in west)
+amber = lambda s: any(s[i] == "y" for i in west)
+west_green = next(s for s in phases if go(s))
+west_yellow = next(s for s in phases if amber(s))
+others_green = next(s for s in phases if not go(s) and not amber(s) and "y" not in s)
+others_yellow = next(s for s in phases if "y" in s and not amber(s))
+program = [(others_green, red - 3), (others_yellow, 3), (west_green, green), (west_yellow, 3)]
+with open(out, "w") as f:
+    f.write('<additional>\n    <tlLogic id="A0" type="static" programID="paper4" offset="0">\n')
+    for state, duration in program:
+        f.write('        <phase duration="%g" state="%s"/>\n' % (duration, state))
+    f.write('    </tlLogic>\n</additional>\n')
+PY
+}
+
+# The paper's four driving-scenario prediction cases, each with its behaviour checks (the bounds
+# are documented in scenarios/paper4/README.md). Member i is of kind i mod 4; its network, speed
+# limit, signal timing and traffic come from SEED * 1000 + i:
+#   0 red_stop       the ego reaches a red light and must stop before the line
+#   1 green_crossing the ego reaches a busy junction on green and must cross it
+#   2 busy_road      a straight multi-lane road with dense traffic: drive on as fast as allowed
+#   3 red_to_green   the ego waits at red; the light turns green and it must start promptly
+paper4() {  # paper4 DIR SEED N
+  local dir=$1 seed=$2 n=$3
+  mkdir -p "$dir"
+  local suite=$dir/suite.yaml
+  {
+    echo "# generated by tools/make-scenarios.sh paper4 $dir $seed $n"
+    echo "name: paper4-$seed"
+    echo "scenarios:"
+  } >"$suite"
+  local kinds=(red_stop green_crossing busy_road red_to_green)
+  for ((i = 0; i < n; i++)); do
+    local k=$((seed * 1000 + i)) kind=$((i % 4))
+    local name
+    name=$(printf "%s-%d-%03d" "${kinds[$kind]}" "$seed" "$i")
+    mkdir -p "$dir/$name"
+    local net=$dir/$name/$name.net.xml
+    if [ "$kind" -eq 2 ]; then
+      local length=$((1000 + (k % 5) * 250)) lanes=$((2 + k % 3)) speed
+      speed=$(awk -v k="$k" 'BEGIN { printf "%.2f", 22.22 + (k % 4) * 2.78 }')
+      straight_road "$net" "$dir/$name/vehicles.trips.xml" "$length" "$lanes" "$speed" "$k" "0.$((3 + k % 3))"
+      cat >"$dir/$name/$name.yaml" <<YAML
+# busy_road: $length m straight, $lanes lanes each way at $speed m/s, dense traffic.
+name: $name
+network: $name.net.xml
+routes: [vehicles.trips.xml]
+duration_s: 30
+seed: $k
+ego:
+  route: [A0B0]
+  depart_s: 30
+checks:
+  mean_speed_ratio: {min: 0.5}
+  collisions: {max: 0}
+YAML
+    else
+      local approach=$((120 + (k * 37) % 130)) lanes=$((1 + k % 3)) speed
+      speed=$(awk -v k="$k" 'BEGIN { printf "%.2f", 11.11 + (k % 3) * 2.78 }')
+      netgenerate --grid --grid.x-number=1 --grid.y-number=1 --grid.attach-length=$approach -L $lanes -S "$speed" \
+        --tls.set=A0 --no-turnarounds true -o "$net" >/dev/null
+      finish_net "$net"
+      # T: s from the ego's departure (at the speed limit) to the junction.
+      local travel
+      travel=$(awk -v a="$approach" -v v="$speed" 'BEGIN { printf "%d", a / v + 0.999 }')
+      local red green depart duration checks period
+      case $kind in
+        0) depart=5; red=$((depart + travel + 25)); green=30; duration=$((travel + 15)); period=2
+           checks="  red_light: {max: 0}
+  progress: {min: $((approach / 2))}" ;;
+        1) depart=6; red=5; green=$((travel + 40)); duration=$((travel + 20)); period=0.5
+           checks="  junction_crossed_s: {max: $((travel * 3 / 2 + 10))}
+  red_light: {max: 0}" ;;
+        3) depart=5; red=$((depart + travel + 8)); green=40; duration=$((travel + 25)); period=2
+           checks="  start_delay_s: {max: 3}
+  red_light: {max: 0}" ;;
+      esac
+      signal_program "$net" "$dir/$name/signals.add.xml" "$red" "$green"
+      trips "$net" "$dir/$name/vehicles.trips.xml" "$k" "$period" 400 veh
+      peds "$net" "$dir/$name/pedestrians.trips.xml" "$((k + 1))" 4 400
+      cat >"$dir/$name/$name.yaml" <<YAML
+# ${kinds[$kind]}: a signalized junction, $approach m approaches, $lanes lane(s) each way at $speed m/s;
+# the west approach is red for the first $red s of SUMO time, then green for $green s.
+name: $name
+network: $name.net.xml
+routes: [vehicles.trips.xml, pedestrians.trips.xml]
+additional: [signals.add.xml]
+duration_s: $duration
+seed: $k
+ego:
+  from: left0A0
+  to: A0right0
+  depart_s: $depart
+checks:
+$checks
+YAML
+    fi
     echo "  - $name/$name.yaml" >>"$suite"
   done
   echo "seeds: [$seed]" >>"$suite"
@@ -239,8 +364,9 @@ PY
 case "${1:-}" in
   library) library ;;
   family) [ $# -eq 4 ] || { echo "usage: $0 family DIR SEED N" >&2; exit 2; }; family "$2" "$3" "$4" ;;
+  paper4) [ $# -eq 4 ] || { echo "usage: $0 paper4 DIR SEED N" >&2; exit 2; }; paper4 "$2" "$3" "$4" ;;
   osm) [ $# -eq 4 ] || [ $# -eq 5 ] || { echo "usage: $0 osm DIR SEED N [OSMDIR]" >&2; exit 2; }; osm "$2" "$3" "$4" "${5:-}" ;;
   osm-extract) [ $# -eq 3 ] || { echo "usage: $0 osm-extract IN.osm[.gz|.bz2] OUT.osm.xz" >&2; exit 2; }
     osm_extract "$2" "$3" ;;
-  *) sed -n '2,17p' "$0" >&2; exit 2 ;;
+  *) sed -n '2,18p' "$0" >&2; exit 2 ;;
 esac

@@ -49,6 +49,8 @@ std::map<std::string, const ScenarioResult*> by_key(const ResultsDocument& doc) 
 Tolerance read_tolerance(const YamlReader& r, const std::string& field, Tolerance t) {
   r.require_map(field);
   r.only_keys({"abs", "rel", "better"}, field + ".");
+  if (!r.has("abs") && !r.has("rel") && !r.has("better"))
+    r.fail(field, "give `abs:`, `rel:` or `better:` (an empty rule would silently keep the default)");
   for (const char* key : {"abs", "rel"}) {
     if (!r.has(key)) continue;
     const double v = r.get<double>(key, field + "." + key, 0.0);
@@ -64,10 +66,11 @@ Tolerance read_tolerance(const YamlReader& r, const std::string& field, Toleranc
   return t;
 }
 
-// Progress, time to collision and the planner's ok share get better as they grow; every other
-// metric as it shrinks.
+// Progress, time to collision, the planner's ok share and the speed ratio get better as they
+// grow; every other metric as it shrinks.
 bool higher_is_better_by_default(const std::string& key) {
-  return key.rfind("progress", 0) == 0 || key.rfind("min_ttc", 0) == 0 || key.rfind("planner_ok_share", 0) == 0;
+  return key.rfind("progress", 0) == 0 || key.rfind("min_ttc", 0) == 0 || key.rfind("planner_ok_share", 0) == 0 ||
+         key.rfind("mean_speed_ratio", 0) == 0;
 }
 
 }  // namespace
@@ -104,9 +107,25 @@ ToleranceTable load_tolerances(const std::string& path) {
   return table;
 }
 
+std::string describe_check(const CheckResult& c) {
+  char value[32] = "not valid in this run";
+  if (c.value) std::snprintf(value, sizeof value, "%.4g", *c.value);
+  std::string bounds;
+  char text[64];
+  if (c.min) {
+    std::snprintf(text, sizeof text, "min %g", *c.min);
+    bounds += text;
+  }
+  if (c.max) {
+    std::snprintf(text, sizeof text, "%smax %g", bounds.empty() ? "" : ", ", *c.max);
+    bounds += text;
+  }
+  return c.metric + " = " + value + " (" + bounds + ")";
+}
+
 int Comparison::exit_code() const {
   if (!failed_scenarios.empty()) return 2;
-  const bool findings = !regressions.empty() || !missing_scenarios.empty() ||
+  const bool findings = !regressions.empty() || !failed_checks.empty() || !missing_scenarios.empty() ||
                         !missing_metrics.empty() ||
                         (!allow_new && (!new_scenarios.empty() || !new_metrics.empty()));
   return findings ? 1 : 0;
@@ -153,6 +172,8 @@ Comparison compare_results(const nlohmann::json& baseline_json, const nlohmann::
       c.failed_scenarios.push_back(key + ": " + s->error);
       continue;
     }
+    for (const CheckResult& check : s->checks)
+      if (!check.passed) c.failed_checks.push_back(key + ": " + describe_check(check));
     const auto it = base.find(key);
     if (it == base.end()) {
       c.new_scenarios.push_back(key);
@@ -214,12 +235,14 @@ std::string format_comparison(const Comparison& c) {
   const std::string new_note =
       c.allow_new ? " (allowed by --allow-new)" : " (a finding; --allow-new accepts them)";
   list("FAILED scenarios", c.failed_scenarios);
+  list("FAILED checks (the scenarios' `checks:`)", c.failed_checks);
   list("MISSING scenarios (in the baseline, not in the run)", c.missing_scenarios);
   list("MISSING metrics (in the baseline, not in the run's results)", c.missing_metrics);
   list("new scenarios (not in the baseline, not compared)" + new_note, c.new_scenarios);
   list("new metrics (not in the baseline, not compared)" + new_note, c.new_metrics);
   list("note: tolerance rules that matched no metric", c.unused_rules);
-  out << "regress: " << c.regressions.size() << " regression(s), " << c.improvements.size()
+  out << "regress: " << c.regressions.size() << " regression(s), " << c.failed_checks.size()
+      << " failed check(s), " << c.improvements.size()
       << " improvement(s), " << c.missing_scenarios.size() << " missing scenario(s), "
       << c.missing_metrics.size() << " missing metric(s), " << c.new_scenarios.size()
       << " new scenario(s), " << c.new_metrics.size() << " new metric(s), "
@@ -243,6 +266,7 @@ std::string junit_xml(const nlohmann::json& current, const Comparison& c, const 
     }
   };
   per_scenario(c.missing_metrics, "missing from the results");
+  per_scenario(c.failed_checks, "check failed");
   if (!c.allow_new) per_scenario(c.new_metrics, "not in the baseline");
   for (const std::string& key : c.missing_scenarios)
     findings[key].push_back("in the baseline, missing from the run");

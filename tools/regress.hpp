@@ -39,7 +39,8 @@ ToleranceTable load_tolerances(const std::string& path);
 //     document, has no `format` or another one, another `policy` or `suite` than the run, no
 //     scenarios, a malformed entry (a metric that is not a number, ...), a failed scenario; or a
 //     scenario of the run failed.
-//   finding, exit 1: a metric worse than its tolerance; a baseline scenario missing from the run;
+//   finding, exit 1: a metric worse than its tolerance; a failed behaviour check of the run (a
+//     scenario's `checks:`, whatever the baseline says); a baseline scenario missing from the run;
 //     a baseline metric missing from the run's results; a scenario or metric of the run that the
 //     baseline lacks (new), unless `allow_new`.
 //   exit 0 otherwise (improvements are listed).
@@ -60,6 +61,8 @@ struct Comparison {
   std::vector<std::string> missing_metrics;  // "<scenario>: <metric>" present in the baseline only
   std::vector<std::string> new_metrics;      // "<scenario>: <metric>" present in the run only
   std::vector<std::string> unused_rules;     // tolerance patterns that matched no compared metric
+  // "<scenario>: <metric> = <value> (bounds)" for each failed check of the run.
+  std::vector<std::string> failed_checks;
   bool allow_new = false;
   // 2 a scenario failed, 1 a finding (see CompareOptions), 0 otherwise.
   int exit_code() const;
@@ -74,6 +77,9 @@ void check_baseline(const ResultsDocument& baseline, const std::string& policy,
 // Compares the run's results with the baseline. Throws bevsim::Error for the error cases.
 Comparison compare_results(const nlohmann::json& baseline, const nlohmann::json& current,
                            const ToleranceTable& tolerances, const CompareOptions& options = {});
+
+// "<metric> = <value> (min a, max b)" of a check, for tables and messages.
+std::string describe_check(const CheckResult& c);
 
 // The printed table of a comparison.
 std::string format_comparison(const Comparison& c);

@@ -2,15 +2,14 @@
 # Installs the dependencies, builds and runs the whole test suite. This is the README's test
 # command and what CI runs (.ci/run).
 #
-#   tools/test.sh            the release stage (what CI runs)
+#   tools/test.sh            both stages below, release first (what CI runs)
 #   tools/test.sh release    the release preset: every test, the end-to-end CLI tests included
 #   tools/test.sh asan       the asan preset (clang, ASan + UBSan, no libtorch): the unit tests
 #                            (not tests/tools/*, whose SUMO-heavy end-to-end runs stay on the
 #                            release build) and a BEVSIM_FUZZ_SECONDS (20) run of each fuzz target
-#   tools/test.sh all        both
 set -euo pipefail
 cd "$(dirname "$0")/.."
-stage=${1:-release}
+stage=${1:-all}
 case "$stage" in all | release | asan) ;; *) echo "usage: tools/test.sh [all|release|asan]" >&2; exit 2 ;; esac
 bash tools/install-deps.sh
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}

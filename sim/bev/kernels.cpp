@@ -8,7 +8,9 @@
 #if defined(__x86_64__) && defined(__GNUC__)
 // GCC 12's AVX-512 intrinsics start vectors from _mm512_undefined_*, which -Wmaybe-uninitialized
 // reports from inside the system header (a known false positive, GCC bug 105593).
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <immintrin.h>
 #define BEVSIM_BEV_X86 1
 #endif

@@ -295,6 +295,25 @@ void LogReader::check_stored_frames() const {
                   "; its scenes " + column_text(s, 10) + " cannot be read");
   }
   if (rc != SQLITE_DONE) c.fail("cannot check the stored frames");
+
+  // Time runs forward within a run, and every stored number is finite (SQLite keeps inf; the
+  // frame reader refuses it too, but only for the frames it reads).
+  Stmt order(c,
+             "SELECT f.run_id, f.idx, f.t, g.t FROM frame f JOIN frame g ON g.run_id = f.run_id AND g.idx = f.idx + 1 "
+             "WHERE NOT (g.t > f.t) LIMIT 1");
+  if ((rc = sqlite3_step(order.get())) == SQLITE_ROW)
+    throw Error(c.path + ": corrupt log: run " + column_text(order.get(), 0) + ": frame " +
+                std::to_string(sqlite3_column_int64(order.get(), 1) + 1) + " (t = " + column_text(order.get(), 3) +
+                " s) does not come after frame " + column_text(order.get(), 1) + " (t = " +
+                column_text(order.get(), 2) + " s)");
+  if (rc != SQLITE_DONE && rc != SQLITE_ROW) c.fail("cannot check the frame times");
+  Stmt finite(c,
+              "SELECT frame_id, actor_id FROM actor_state WHERE max(abs(x), abs(y), abs(yaw), abs(speed), abs(accel), "
+              "abs(length), abs(width)) > 1.7976931348623157e308 LIMIT 1");  // above DBL_MAX: inf
+  if ((rc = sqlite3_step(finite.get())) == SQLITE_ROW)
+    throw Error(c.path + ": corrupt log: frame id " + column_text(finite.get(), 0) + ", actor '" +
+                column_text(finite.get(), 1) + "': a value of actor_state is not finite");
+  if (rc != SQLITE_DONE && rc != SQLITE_ROW) c.fail("cannot check the actor states");
 }
 
 FrameCursor LogReader::frames(std::int64_t scene_id, std::int64_t offset,

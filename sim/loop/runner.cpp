@@ -317,6 +317,7 @@ class ClosedLoopPass {
     ScenarioScore total = scorer_.finish();
     total.extras.planner = planner_record_;
     result_.metrics = valid_metric_values(closed_loop_metrics(records_, total.extras));
+    result_.checks = evaluate_checks(scenario_.checks, result_.metrics);
     for (const CollisionEvent& c : total.collisions)
       result_.events.push_back({"collision", c.t_s, c.actor_id, to_string(c.type), c.ego_pose.x, c.ego_pose.y});
     for (const RedLightEvent& r : total.red_lights)

@@ -80,6 +80,11 @@ const std::vector<MetricInfo>& all_metrics() {
       {"near_miss", K::extra, A::mean, "count",
        "proximity episodes below the near-miss distance that never became a collision"},
       {"collisions", K::extra, A::mean, "count", "collision events (actor, contiguous overlap)"},
+      {"junction_crossed_s", K::extra, A::mean, "s",
+       "time until the ego left a signalized junction it entered (invalid if it never did)"},
+      {"mean_speed_ratio", K::extra, A::mean, "1", "mean ego speed over the speed limit of its lane"},
+      {"start_delay_s", K::extra, A::mean, "s",
+       "time from a green for the standing ego to it moving at > 1 m/s (invalid without one)"},
       {"planner_ok_share", K::extra, A::mean, "1",
        "share of decisions the planner met exactly (hard waypoints within the limits)"},
       {"planner_soft_share", K::extra, A::mean, "1",
@@ -431,6 +436,12 @@ MetricMap closed_loop_metrics(const std::vector<TickRecord>& records,
         v = MetricValue::of(extras.near_misses);
       else if (name == "collisions")
         v = MetricValue::of(extras.collisions);
+      else if (name == "junction_crossed_s")
+        v = finite_or_invalid(extras.junction_crossed_s);
+      else if (name == "mean_speed_ratio")
+        v = finite_or_invalid(extras.mean_speed_ratio);
+      else if (name == "start_delay_s")
+        v = finite_or_invalid(extras.start_delay_s);
       else
         v = planner_record_metric(name, extras.planner);
     }
@@ -564,6 +575,37 @@ void to_json(nlohmann::json& j, const MetricSummary& s) {
   j = nlohmann::json{{"value", s.valid ? nlohmann::json(s.value) : nlohmann::json(nullptr)},
                      {"valid", s.valid},
                      {"count", s.count}};
+}
+
+// ---- behaviour checks --------------------------------------------------------------------------
+
+void validate_checks(const Scenario& scenario) {
+  for (const ScenarioCheck& c : scenario.checks) {
+    try {
+      const MetricKey key = parse_metric_key(c.metric);
+      if (key.average || metric_info(key.name).kind == MetricKind::open_loop)
+        throw Error("'" + key.name + "' is an open-loop metric; a check bounds a closed-loop one");
+    } catch (const Error& e) {
+      throw Error(scenario.file + ":" + std::to_string(c.line) + ": checks." + c.metric + ": " + e.what());
+    }
+  }
+}
+
+std::vector<CheckResult> evaluate_checks(const std::vector<ScenarioCheck>& checks,
+                                         const std::map<std::string, double>& metrics) {
+  std::vector<CheckResult> out;
+  for (const ScenarioCheck& c : checks) {
+    CheckResult r;
+    r.metric = c.metric;
+    r.min = c.min;
+    r.max = c.max;
+    if (const auto it = metrics.find(c.metric); it != metrics.end()) {
+      r.value = it->second;
+      r.passed = (!c.min || it->second >= *c.min) && (!c.max || it->second <= *c.max);
+    }
+    out.push_back(r);
+  }
+  return out;
 }
 
 }  // namespace bevsim

@@ -36,6 +36,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "sim/world/results.hpp"
+#include "sim/world/scenario.hpp"
 #include "sim/world/world.hpp"
 
 namespace bevsim {
@@ -194,6 +196,10 @@ struct ClosedLoopExtras {
   double min_ttc_s = std::numeric_limits<double>::infinity();
   int near_misses = 0;
   int collisions = 0;  // collision events (one per actor and contiguous overlap episode)
+  // The behaviour checks of sim/score/behaviour.hpp; NaN when they did not happen.
+  double junction_crossed_s = std::numeric_limits<double>::quiet_NaN();
+  double mean_speed_ratio = std::numeric_limits<double>::quiet_NaN();
+  double start_delay_s = std::numeric_limits<double>::quiet_NaN();
   // The planner's record: decision ticks by outcome (they add up to `decisions`), and the
   // longest run of consecutive decisions that ended in braking (infeasible or a failure), in s.
   PlannerRecord planner;
@@ -262,5 +268,14 @@ std::map<std::string, double> valid_metric_values(const MetricMap& m);
 // MetricSummary -> the same plus "count".
 void to_json(nlohmann::json& j, const MetricValue& v);
 void to_json(nlohmann::json& j, const MetricSummary& s);
+
+// ---- behaviour checks (a scenario's `checks:`) -------------------------------------------------
+
+// Throws bevsim::Error "<scenario file>:<line>: checks.<key>: why" for a check whose key is not a
+// closed-loop metric key (an open-loop metric, an unknown name, a malformed horizon).
+void validate_checks(const Scenario& scenario);
+// Each check on the run's valid metrics: passed when the metric is there and within the bounds.
+std::vector<CheckResult> evaluate_checks(const std::vector<ScenarioCheck>& checks,
+                                         const std::map<std::string, double>& metrics);
 
 }  // namespace bevsim

@@ -1,9 +1,12 @@
 #include "sim/score/scorer.hpp"
 
+#include "sim/score/plane.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "sim/score/plane.hpp"
 #include "sim/world/error.hpp"
 
 namespace bevsim {
@@ -44,25 +47,6 @@ double clipped_length(const Vec2& p, const Vec2& q, double hx, double hy) {
     return 0.0;
   }
   return (t1 - t0) * d.norm();
-}
-
-bool point_in_polygon(const Vec2& p, const Vec2* v, std::uint32_t n) {
-  bool inside = false;
-  for (std::uint32_t i = 0, j = n - 1; i < n; j = i++) {
-    if ((v[i].y() > p.y()) != (v[j].y() > p.y())) {
-      const double x =
-          v[j].x() + (p.y() - v[j].y()) * (v[i].x() - v[j].x()) / (v[i].y() - v[j].y());
-      if (p.x() < x) inside = !inside;
-    }
-  }
-  return inside;
-}
-
-double squared_distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + u * ab)).squaredNorm();
 }
 
 void check_positive(double v, const char* field) {
@@ -158,7 +142,7 @@ double constant_velocity_ttc(const Actor& a, const Actor& b, double horizon_s) {
 // ---- drivable area --------------------------------------------------------------------------
 
 DrivableArea::DrivableArea(const RoadMap& map, double cell_m, double reach_m)
-    : reach_m_(reach_m), cell_m_(cell_m) {
+    : reach_m_(reach_m) {
   if (!std::isfinite(cell_m) || !(cell_m > 0.0))
     throw Error("drivable area: cell size must be positive");
   if (!std::isfinite(reach_m) || !(reach_m > 0.0))
@@ -195,58 +179,18 @@ DrivableArea::DrivableArea(const RoadMap& map, double cell_m, double reach_m)
   }
   for (const Junction& j : map.junctions)
     add_piece(j.polygon.data(), j.polygon.size(), "junction '" + j.id + "'");
-  if (pieces_.empty()) return;
-
-  Vec2 lo = pieces_[0].lo, hi = pieces_[0].hi;
-  for (const Piece& p : pieces_) {
-    lo = lo.cwiseMin(p.lo);
-    hi = hi.cwiseMax(p.hi);
-  }
-  origin_ = lo - Vec2::Constant(reach_m_ + cell_m_);
-  const Vec2 extent = hi - lo + Vec2::Constant(2.0 * (reach_m_ + cell_m_));
-  // Keep the grid under ~4M cells whatever the map size, trading cell size for memory.
-  while ((extent.x() / cell_m_) * (extent.y() / cell_m_) > 4.0e6) cell_m_ *= 2.0;
-  nx_ = static_cast<int>(std::ceil(extent.x() / cell_m_));
-  ny_ = static_cast<int>(std::ceil(extent.y() / cell_m_));
-
-  auto cell_range = [&](const Piece& p, int& x0, int& x1, int& y0, int& y1) {
-    x0 = std::max(0, static_cast<int>(std::floor((p.lo.x() - reach_m_ - origin_.x()) / cell_m_)));
-    y0 = std::max(0, static_cast<int>(std::floor((p.lo.y() - reach_m_ - origin_.y()) / cell_m_)));
-    x1 = std::min(nx_ - 1,
-                  static_cast<int>(std::floor((p.hi.x() + reach_m_ - origin_.x()) / cell_m_)));
-    y1 = std::min(ny_ - 1,
-                  static_cast<int>(std::floor((p.hi.y() + reach_m_ - origin_.y()) / cell_m_)));
-  };
-  // Compressed rows: count, prefix-sum, fill.
-  cell_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
-  for (const Piece& p : pieces_) {
-    int x0, x1, y0, y1;
-    cell_range(p, x0, x1, y0, y1);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) ++cell_start_[static_cast<std::size_t>(y) * nx_ + x + 1];
-  }
-  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  cell_pieces_.resize(cell_start_.back());
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::uint32_t i = 0; i < pieces_.size(); ++i) {
-    int x0, x1, y0, y1;
-    cell_range(pieces_[i], x0, x1, y0, y1);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x)
-        cell_pieces_[fill[static_cast<std::size_t>(y) * nx_ + x]++] = i;
-  }
+  std::vector<CellGrid::Box> boxes;
+  for (const Piece& p : pieces_) boxes.push_back({p.lo, p.hi});
+  grid_.build(boxes, cell_m, reach_m_);
 }
 
 double DrivableArea::distance_m(const Vec2& p) const {
-  if (nx_ == 0 || !p.allFinite()) return kInf;
-  const double fx = std::floor((p.x() - origin_.x()) / cell_m_);
-  const double fy = std::floor((p.y() - origin_.y()) / cell_m_);
-  if (fx < 0.0 || fy < 0.0 || fx >= nx_ || fy >= ny_) return kInf;
-  const std::size_t cell = static_cast<std::size_t>(fy) * nx_ + static_cast<std::size_t>(fx);
+  const auto [first, last] = grid_.items_at(p);
+  if (first == last) return kInf;
   const double reach2 = reach_m_ * reach_m_;
   double best2 = kInf;
-  for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-    const Piece& piece = pieces_[cell_pieces_[k]];
+  for (const std::uint32_t* k = first; k != last; ++k) {
+    const Piece& piece = pieces_[*k];
     if (p.x() < piece.lo.x() - reach_m_ || p.x() > piece.hi.x() + reach_m_ ||
         p.y() < piece.lo.y() - reach_m_ || p.y() > piece.hi.y() + reach_m_) {
       continue;
@@ -271,7 +215,7 @@ double DrivableArea::footprint_excess_m(const Actor& actor) const {
 // ---- stop lines -----------------------------------------------------------------------------
 
 ScoringMap::ScoringMap(const RoadMap& map, const ScoreConfig& config)
-    : drivable(map, config.drivable_cell_m, config.offroad_drivable_m) {
+    : drivable(map, config.drivable_cell_m, config.offroad_drivable_m), behaviour(map) {
   config.validate();
   for (const StopLine& s : map.stop_lines) {
     if (!s.signalized) continue;
@@ -316,7 +260,11 @@ bool crosses_stop_line(const Vec2& from, const Vec2& to, const ScoringStopLine& 
 // ---- the scorer -----------------------------------------------------------------------------
 
 Scorer::Scorer(std::shared_ptr<const ScoringMap> map, Polyline reference, ScoreConfig config)
-    : map_(std::move(map)), reference_(std::move(reference)), config_(config), contacts_(config) {
+    : map_(std::move(map)),
+      reference_(std::move(reference)),
+      config_(config),
+      contacts_(config),
+      behaviour_(map_ ? std::shared_ptr<const BehaviourMap>(map_, &map_->behaviour) : nullptr) {
   config_.validate();
   if (!map_) throw Error("scorer: no map");
 }
@@ -418,6 +366,9 @@ TickScore Scorer::score(const Frame& frame) {
     }
   }
 
+  // 5. The behaviour checks (sim/score/behaviour.hpp).
+  behaviour_.add(frame);
+
   has_previous_ = true;
   previous_t_s_ = frame.t;
   previous_centre_ = centre;
@@ -446,6 +397,10 @@ ScenarioScore Scorer::finish() const {
   x.near_misses = closed_near_misses_;
   for (const Episode& e : episodes_) x.near_misses += e.collided ? 0 : 1;
   x.collisions = static_cast<int>(collisions_.size());
+  const BehaviourStats b = behaviour_.finish();
+  x.junction_crossed_s = b.junction_crossed_s;
+  x.mean_speed_ratio = b.mean_speed_ratio;
+  x.start_delay_s = b.start_delay_s;
   return out;
 }
 

@@ -31,6 +31,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/score/behaviour.hpp"
+#include "sim/score/cell_grid.hpp"
 #include "sim/score/metrics.hpp"
 #include "sim/world/world.hpp"
 
@@ -103,14 +105,9 @@ class DrivableArea {
     std::uint32_t count = 0;
   };
   double reach_m_ = 0.0;
-  double cell_m_ = 1.0;
-  Vec2 origin_{0.0, 0.0};  // world position of the grid's lower-left corner
-  int nx_ = 0, ny_ = 0;
   std::vector<Vec2> vertices_;
   std::vector<Piece> pieces_;
-  std::vector<std::uint32_t>
-      cell_start_;  // CSR: pieces of cell c are cell_pieces_[start[c], start[c+1])
-  std::vector<std::uint32_t> cell_pieces_;
+  CellGrid grid_;  // of pieces_
 };
 
 // A signalized stop line with the driving direction of its lane.
@@ -126,6 +123,7 @@ struct ScoringMap {
   explicit ScoringMap(const RoadMap& map, const ScoreConfig& config = {});
 
   DrivableArea drivable;
+  BehaviourMap behaviour;
   std::vector<ScoringStopLine> signalized_stop_lines;  // ordered by lane id
 };
 
@@ -257,6 +255,7 @@ class Scorer {
   std::optional<ReferenceLine> route_;  // progress is measured along it when set
   ScoreConfig config_;
   ActorContacts contacts_;
+  BehaviourTracker behaviour_;
 
   std::vector<ActorContact> tick_contacts_;  // reused buffer
   std::vector<std::string> overlapping_;     // actor ids overlapping at the previous tick, sorted

@@ -121,7 +121,7 @@ inline void read_road_map_from_sumo(RoadMap& map, std::vector<ControlledLane>& c
 class Backend final : public SumoBackend {
  public:
   Backend(const Scenario& scenario, int seed, const SumoOptions& options)
-      : scenario_(scenario), seed_(seed), options_(options) {
+      : scenario_(scenario), options_(options) {
     if (sumo_api::Simulation::isLoaded()) sumo_api::Simulation::close();
     std::vector<std::string> args = {options.gui ? "sumo-gui" : "sumo",
                                      "--net-file", scenario.network,
@@ -385,7 +385,9 @@ class Backend final : public SumoBackend {
     while (!ego_present_) {
       if (sumo_api::Simulation::getTime() > limit)
         throw Error("scenario " + scenario_.name + " (" + scenario_.file + "): ego: vehicle `" + scenario_.ego.id +
-                    "` did not enter the network within " + fmt(limit) + " s of SUMO time");
+                    "` did not enter the network within " + fmt(limit) + " s of SUMO time" +
+                    (scenario_.sumo_args.empty() ? std::string()
+                                                 : "; the scenario's sumo_args may keep it out (--scale, ...)"));
       sumo_api::Simulation::step();
       refresh_ego_presence();
     }
@@ -402,7 +404,6 @@ class Backend final : public SumoBackend {
   }
 
   Scenario scenario_;
-  int seed_;
   SumoOptions options_;
   RoadMap map_;
   std::vector<ControlledLane> controlled_;

@@ -39,6 +39,17 @@ nlohmann::json to_json(const ScenarioResult& r, bool with_paths) {
     events.push_back({{"type", e.type}, {"t", round_metric(e.t)}, {"actor", e.actor}, {"detail", e.detail},
                       {"x", round_metric(e.x)}, {"y", round_metric(e.y)}});
   j["events"] = events;
+  if (!r.checks.empty()) {
+    nlohmann::json checks = nlohmann::json::array();
+    for (const CheckResult& c : r.checks) {
+      nlohmann::json o = {{"metric", c.metric}, {"passed", c.passed}};
+      o["value"] = c.value ? nlohmann::json(round_metric(*c.value)) : nlohmann::json();
+      if (c.min) o["min"] = *c.min;
+      if (c.max) o["max"] = *c.max;
+      checks.push_back(o);
+    }
+    j["checks"] = checks;
+  }
   if (with_paths) {
     j["ego_path"] = r.ego_path;
     j["reference_path"] = r.reference_path;
@@ -137,6 +148,9 @@ ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
       seed.get<std::int64_t>() > std::numeric_limits<int>::max())
     bad_field("seed", "an integer", seed);
   r.seed = seed.get<int>();
+  if (r.seed < 0) bad_field("seed", "an integer >= 0 (a SUMO seed)", seed);
+  if (const std::string why = file_name_problem(r.name); !why.empty())
+    throw Error("name: `" + r.name + "` " + why + " (scenario names become file names)");
   r.policy = string_field(j, "policy", "");
   r.status = string_field(j, "status", "ok");
   if (r.status != "ok" && r.status != "failed")
@@ -151,6 +165,31 @@ ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
   r.metrics = number_map(j, "metrics");
   r.counters = number_map(j, "counters");
   if (j.contains("events")) r.events = events_from_json(j.at("events"));
+  if (j.contains("checks")) {
+    const json& checks = j.at("checks");
+    if (!checks.is_array()) bad_field("checks", "a list", checks);
+    for (std::size_t i = 0; i < checks.size(); ++i) {
+      const json& c = checks[i];
+      const std::string where = "checks[" + std::to_string(i) + "]";
+      if (!c.is_object()) bad_field(where, "an object", c);
+      try {
+        CheckResult out;
+        out.metric = string_field(c, "metric", "", /*required=*/true);
+        if (!c.contains("passed") || !c.at("passed").is_boolean()) bad_field("passed", "true/false", c.value("passed", json()));
+        out.passed = c.at("passed").get<bool>();
+        auto optional_number = [&](const char* key) -> std::optional<double> {
+          if (!c.contains(key) || c.at(key).is_null()) return std::nullopt;
+          return number_field(c, key, 0.0);
+        };
+        out.value = optional_number("value");
+        out.min = optional_number("min");
+        out.max = optional_number("max");
+        r.checks.push_back(out);
+      } catch (const Error& err) {
+        throw Error(where + "." + err.what());
+      }
+    }
+  }
   r.ego_path = path_field(j, "ego_path");
   r.reference_path = path_field(j, "reference_path");
   return r;
@@ -171,6 +210,8 @@ ResultsDocument results_from_json(const nlohmann::json& doc, const std::string& 
     throw Error(where + ": format: \"" + out.format + "\" is not \"" + kResultsFormat + "\"");
   if (!doc.contains("scenarios") || !doc.at("scenarios").is_array())
     throw Error(where + ": scenarios: missing or not a list; not a bevsim results document");
+  if (doc.contains("summary") && !doc.at("summary").is_object())
+    throw Error(where + ": summary: expected an object, got " + type_of(doc.at("summary")));
   const json& scenarios = doc.at("scenarios");
   std::map<std::pair<std::string, int>, std::size_t> index_of;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
@@ -201,10 +242,13 @@ nlohmann::json read_json_file(const std::string& path, const std::string& what) 
   if (!std::filesystem::exists(path, ec)) throw Error(path + ": " + what + " not found");
   if (std::filesystem::is_directory(path, ec))
     throw Error(path + ": " + what + " is a folder, not a JSON file");
+  // A FIFO would block the read, a device (/dev/zero) never end it.
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": " + what + " is not a regular file");
   const std::string text = read_file(path);
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error for bad syntax, out_of_range.406 for a number beyond a double ("1e999").
     // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 2: ..."; the
     // library's tag tells a user nothing.
     std::string why = e.what();

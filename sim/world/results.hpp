@@ -5,6 +5,7 @@
 
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,14 @@ struct RunEvent {
   double x = 0.0, y = 0.0;  // m, world frame: where it happened
 };
 
+// The outcome of one behaviour check (sim/world/scenario.hpp, ScenarioCheck) on a result.
+struct CheckResult {
+  std::string metric;
+  std::optional<double> value;  // empty when the metric is not valid for the run
+  std::optional<double> min, max;
+  bool passed = false;          // the value exists and is within the bounds
+};
+
 struct ScenarioResult {
   std::string name;
   int seed = 0;
@@ -31,6 +40,7 @@ struct ScenarioResult {
   std::map<std::string, double> metrics;  // only valid metrics; keys as in sim/score/metrics.hpp
   std::map<std::string, double> counters; // policy_failures, planner_fallbacks, ...
   std::vector<RunEvent> events;
+  std::vector<CheckResult> checks;         // the scenario's `checks:`, by metric key
   // Executed and reference ego paths (x, y per tick), for reports; not written to results.json
   // unless asked, since they are large.
   std::vector<std::pair<double, double>> ego_path, reference_path;

@@ -12,6 +12,8 @@
 #include <set>
 #include <sstream>
 
+#include <yaml-cpp/depthguard.h>
+
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
 #include "sim/world/yaml_file.hpp"
@@ -23,12 +25,22 @@ const char* to_string(Background b) { return b == Background::replay ? "replay" 
 
 namespace {
 
+// The most nodes a document may have once its aliases are expanded. Real scenario files have a
+// few hundred; a chain of aliases can make 10^9 of one line each (a "billion laughs"), which every
+// reader of the document would then walk.
+constexpr std::size_t kMaxYamlNodes = 100000;
+
 // Walks every mapping of a document: yaml-cpp keeps one of two equal keys without a word, and
 // would fail later with "bad conversion" (and no file) on a key that is a list or a mapping.
-void check_keys(const std::string& path, const YAML::Node& node, const std::string& where) {
+void check_keys(const std::string& path, const YAML::Node& node, const std::string& where,
+                std::size_t& walked) {
+  if (++walked > kMaxYamlNodes)
+    throw Error(path + ":" + std::to_string(yaml_line(node)) + ": " + (where.empty() ? "(file)" : where) +
+                ": more than " + std::to_string(kMaxYamlNodes) +
+                " YAML nodes once aliases are expanded; is it an alias bomb?");
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i)
-      check_keys(path, node[i], where + "[" + std::to_string(i) + "]");
+      check_keys(path, node[i], where + "[" + std::to_string(i) + "]", walked);
     return;
   }
   if (!node.IsMap()) return;
@@ -44,7 +56,7 @@ void check_keys(const std::string& path, const YAML::Node& node, const std::stri
     if (!added)
       throw Error(path + ":" + std::to_string(yaml_line(kv.first)) + ": " + field +
                   ": duplicate key (first given at line " + std::to_string(it->second) + ")");
-    check_keys(path, kv.second, field);
+    check_keys(path, kv.second, field, walked);
   }
 }
 
@@ -58,16 +70,29 @@ YAML::Node load_yaml_file(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path + ": no such file");
   if (fs::is_directory(path, ec)) throw Error(path + ": is a folder, not a YAML file");
+  // A device or a pipe (/dev/stdin, a FIFO) would block the read.
+  if (!fs::is_regular_file(path, ec)) throw Error(path + ": not a regular file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
+  } catch (const YAML::DeepRecursion& e) {
+    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": (syntax): nested " + std::to_string(e.depth()) +
+                " levels deep, past yaml-cpp's limit; a bevsim file needs a few");
   } catch (const YAML::ParserException& e) {
     throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": (syntax): " + e.msg);
   } catch (const YAML::BadFile&) {
     throw Error(path + ": cannot read file");
   }
   if (!root.IsDefined() || root.IsNull()) throw Error(path + ":1: (file): empty document");
-  check_keys(path, root, "");
+  // LoadFile reads the first document only; the rest of a multi-document file would be ignored.
+  try {
+    if (const std::vector<YAML::Node> all = YAML::LoadAllFromFile(path); all.size() > 1)
+      throw Error(path + ":" + std::to_string(yaml_line(all[1])) + ": (file): holds " + std::to_string(all.size()) +
+                  " YAML documents (`---`); a bevsim file holds one");
+  } catch (const YAML::Exception&) {
+  }
+  std::size_t walked = 0;
+  check_keys(path, root, "", walked);
   return root;
 }
 
@@ -93,7 +118,12 @@ void YamlReader::only_keys(const std::set<std::string>& known, const std::string
 }
 
 bool YamlReader::has(const std::string& key) const {
-  return node_[key].IsDefined() && !node_[key].IsNull();
+  const YAML::Node n = node_[key];
+  if (!n.IsDefined()) return false;
+  // `key: ~` or `key:` with nothing after it: a value was meant and is missing. Taking it as
+  // absent would silently run the default.
+  if (n.IsNull()) fail(n, key, "empty (null); give a value or leave the key out");
+  return true;
 }
 
 double YamlReader::number_in(const std::string& key, const std::string& field, double fallback,
@@ -167,7 +197,17 @@ const std::set<std::string>& owned_sumo_options() {
                                               "-c",
                                               "--configuration-file",
                                               "--collision.action",
-                                              "--time-to-teleport"};
+                                              "--time-to-teleport",
+                                              // bevsim owns the clock: the scenario's duration_s
+                                              "-b",
+                                              "--begin",
+                                              "-e",
+                                              "--end",
+                                              // these make SUMO write a file and exit
+                                              "-C",
+                                              "--save-configuration",
+                                              "--save-template",
+                                              "--save-schema"};
   return owned;
 }
 
@@ -214,12 +254,41 @@ void check_ego_edges(const Reader& scenario, const EgoSpec& ego, const std::stri
   for (const std::string& edge : ego.route) check("route", edge);
 }
 
+// `checks:`, a mapping of metric to bounds: `red_light: {max: 0}`, `progress@full: {min: 100}`.
+std::vector<ScenarioCheck> read_checks(const Reader& parent) {
+  std::vector<ScenarioCheck> checks;
+  if (!parent.has("checks")) return checks;
+  const YAML::Node node = parent.at("checks");
+  Reader r(parent.file(), node);
+  r.require_map("checks");
+  for (const auto& kv : node) {
+    const std::string name = kv.first.Scalar();
+    const std::string field = "checks." + name;
+    Reader bounds(parent.file(), kv.second);
+    bounds.require_map(field);
+    bounds.only_keys({"min", "max"}, field + ".");
+    ScenarioCheck c;
+    c.metric = name.find('@') == std::string::npos ? name + "@full" : name;
+    c.line = yaml_line(kv.first);
+    if (bounds.has("min")) c.min = bounds.scalar<double>(bounds.at("min"), field + ".min");
+    if (bounds.has("max")) c.max = bounds.scalar<double>(bounds.at("max"), field + ".max");
+    if (!c.min && !c.max) r.fail(kv.first, field, "give `min:`, `max:` or both");
+    if (c.min && c.max && *c.min > *c.max) r.fail(kv.second, field, "min is above max");
+    for (const ScenarioCheck& other : checks)
+      if (other.metric == c.metric) r.fail(kv.first, field, "the metric " + c.metric + " is checked twice");
+    checks.push_back(c);
+  }
+  std::sort(checks.begin(), checks.end(),
+            [](const ScenarioCheck& a, const ScenarioCheck& b) { return a.metric < b.metric; });
+  return checks;
+}
+
 // Parses one scenario from an already-loaded YAML document.
 Scenario read_scenario(const std::string& path, const YAML::Node& root) {
   Reader r(path, root);
   r.require_map("(scenario)");
   r.only_keys({"name", "network", "routes", "additional", "duration_s", "seed", "step_length_s", "ego",
-               "background", "sumo_args"});
+               "background", "sumo_args", "checks"});
   Scenario s;
   s.file = fs::absolute(path).lexically_normal().string();
   const fs::path dir = fs::path(s.file).parent_path();
@@ -263,6 +332,7 @@ Scenario read_scenario(const std::string& path, const YAML::Node& root) {
     if (owned_sumo_options().count(sumo_option_name(arg)))
       r.fail(r.at("sumo_args"), "sumo_args", "`" + arg + "` is set by bevsim itself");
   if (!s.ego.existing) check_ego_edges(r, s.ego, s.network);
+  s.checks = read_checks(r);
   try {
     s.validate();
   } catch (const Error& e) {

@@ -5,6 +5,7 @@
 // Every error names `file:line: field: why`.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,17 @@ enum class Background {
 };
 const char* to_string(Background b);
 
+// A behaviour check (`checks:` in a scenario YAML): bounds on one metric of the scenario's result,
+// by its key in results.json ("red_light@full"; a bare name such as `red_light` means its
+// "@full" key). `regress` reports a failed check as a finding. The metric's name is checked
+// against the registry (sim/score/metrics.hpp) by the commands, before they run anything.
+struct ScenarioCheck {
+  std::string metric;        // the key, "<name>@<horizon>"
+  std::optional<double> min;  // the value must be >= min
+  std::optional<double> max;  // the value must be <= max
+  int line = 0;               // of the check in the scenario file, for messages
+};
+
 struct Scenario {
   std::string name;  // also a file name: see file_name_problem() in sim/world/io.hpp
   std::string file;                  // the YAML it came from (absolute), for messages
@@ -50,6 +62,7 @@ struct Scenario {
   EgoSpec ego;
   Background background = Background::reactive;
   std::vector<std::string> sumo_args;  // extra SUMO options, appended last
+  std::vector<ScenarioCheck> checks;   // ordered by metric key
 
   // Throws bevsim::Error naming the file and field of the first problem.
   void validate() const;

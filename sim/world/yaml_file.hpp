@@ -37,8 +37,8 @@ class YamlReader {
   bool has(const std::string& key) const;
   YAML::Node at(const std::string& key) const { return node_[key]; }
 
-  // The scalar at `key` as T, or `fallback` when the key is absent or null. A number is also
-  // checked to be finite.
+  // The scalar at `key` as T, or `fallback` when the key is absent (`has` refuses a null one). A
+  // number is also checked to be finite.
   template <class T>
   T get(const std::string& key, const std::string& field, const T& fallback) const {
     if (!has(key)) return fallback;

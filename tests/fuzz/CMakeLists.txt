@@ -40,11 +40,7 @@ function(bevsim_fuzz name)
 endfunction()
 
 bevsim_fuzz(yaml LIBS bevsim_tools bevsim_agent_plain bevsim_sim_world)
-# KNOWN: a number that overflows a double ("1e999") escapes as nlohmann's out_of_range.406, without
-# the file's name (read_json_file in sim/world/results.cpp, RequestReader in tools/cmd_plan.cpp
-# catch json::parse_error only): results/crashes/, plan/crashes/.
-bevsim_fuzz(results LIBS bevsim_tools bevsim_sim_world KNOWN "number overflow parsing")
-bevsim_fuzz(plan SOURCES plan_cli_main.cpp ${PROJECT_SOURCE_DIR}/tools/cmd_plan.cpp LIBS bevsim_tools yaml-cpp
-            KNOWN "number overflow parsing")
+bevsim_fuzz(results LIBS bevsim_tools bevsim_sim_world)
+bevsim_fuzz(plan SOURCES plan_cli_main.cpp ${PROJECT_SOURCE_DIR}/tools/cmd_plan.cpp LIBS bevsim_tools yaml-cpp)
 bevsim_fuzz(checkpoint LIBS bevsim_agent_plain)
 bevsim_fuzz(log LIBS bevsim_sim_log)

@@ -338,4 +338,53 @@ TEST(Report, LabelCountMustMatch) {
   EXPECT_NE(msg.find("--label: 1 labels for 2 results files"), std::string::npos) << msg;
 }
 
+// A hand-made prediction.json with one strip, as `bevsim predict` writes them.
+std::string prediction_fixture(const std::string& dir, const std::string& summary_model) {
+  fs::create_directories(dir + "/strips");
+  cv::imwrite(dir + "/strips/x-s1-t7.png", cv::Mat(30, 60, CV_8UC3, cv::Scalar(10, 200, 30)));
+  std::ofstream(dir + "/prediction.json")
+      << R"({"format": "bevsim-prediction-1", "suite": "paper4", "model": "m.pt", "actions": "logged",
+          "horizons_s": [0.5, 1.0], "methods": ["model", "copy_last", "cv"],
+          "scenes": [{"scenario": "x", "seed": 1, "t0_tick": 7, "strip": "strips/x-s1-t7.png"}],
+          "summary": {"scenes": 1, "model": )"
+      << summary_model << R"(, "copy_last": {"IoU@0.5s": 0.3, "IoU@1s": 0.2, "MSE@0.5s": 0.01, "MSE@1s": 0.02},
+          "cv": {"IoU@0.5s": 0.9, "IoU@1s": 0.8}}})";
+  return dir + "/prediction.json";
+}
+
+TEST(Report, PredictionFilesGetASectionWithTablePlotsAndStrips) {
+  const std::string pred = prediction_fixture(tmp("pred-in"), R"({"IoU@0.5s": 0.5, "IoU@1s": 0.4, "MSE@0.5s": 0.005})");
+  EXPECT_TRUE(bevsim::tools::is_prediction_file(pred));
+  EXPECT_FALSE(bevsim::tools::is_prediction_file(kIdm));
+  const std::string out = tmp("pred-out");
+  bevsim::tools::ReportOptions options;
+  options.out_dir = out;
+  bevsim::tools::write_report({kIdm, kCv, pred}, options);
+  for (const char* f : {"plots/prediction1-IoU.png", "plots/prediction1-MSE.png", "plots/prediction1-SignalIoU.png",
+                        "plots/prediction1-x-s1-t7.png"})
+    EXPECT_TRUE(fs::is_regular_file(out + "/" + f)) << f;
+  EXPECT_EQ(cv::imread(out + "/plots/prediction1-x-s1-t7.png").cols, 60);
+  const std::string md = bevsim::read_file(out + "/report.md");
+  EXPECT_NE(md.find("## Driving-scenario prediction"), std::string::npos);
+  EXPECT_NE(md.find("### paper4 (m.pt, logged actions)"), std::string::npos) << md;
+  EXPECT_TRUE(has_line(md, "| IoU | model | 0.500 | 0.400 |")) << md;
+  EXPECT_TRUE(has_line(md, "| MSE | model | 0.0050 | — |")) << md;
+  EXPECT_TRUE(has_line(md, "| IoU | cv | 0.900 | 0.800 |")) << md;
+  EXPECT_NE(md.find("![x-s1-t7](plots/prediction1-x-s1-t7.png)"), std::string::npos);
+  // The results files' part is as without the prediction file.
+  EXPECT_TRUE(has_line(md, "| L2 (m) | cv | 0.120 | **0.200** | 0.700 | 1.200 | 2.000 | 0.844 | 2.300 |"));
+  const auto report = nlohmann::json::parse(bevsim::read_file(out + "/report.json"));
+  EXPECT_EQ(report["predictions"][0]["summary"]["copy_last"]["MSE@1s"], 0.02);
+  EXPECT_NE(bevsim::read_file(out + "/index.html").find("<h2 id=\"prediction\">"), std::string::npos);
+
+  // A prediction file alone makes a report too.
+  bevsim::tools::ReportOptions alone;
+  alone.out_dir = tmp("pred-alone");
+  EXPECT_NO_THROW(bevsim::tools::write_report({pred}, alone));
+
+  const std::string bad = prediction_fixture(tmp("pred-bad"), R"({"IoU@0.5s": "high"})");
+  const std::string msg = error_of([&] { bevsim::tools::load_prediction_input(bad); });
+  EXPECT_NE(msg.find(bad + ": summary.model.IoU@0.5s: expected a number"), std::string::npos) << msg;
+}
+
 }  // namespace

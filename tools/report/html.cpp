@@ -50,7 +50,37 @@ std::string img_tag(const std::string& png, const std::string& alt) {
 
 }  // namespace
 
-std::string html(const std::vector<ReportInput>& inputs, const PaperTable& table, const std::vector<Plot>& plots,
+namespace {
+
+void prediction_html(std::ostringstream& h, const std::vector<PredictionSection>& predictions) {
+  if (predictions.empty()) return;
+  h << "<h2 id=\"prediction\">Driving-scenario prediction</h2>\n<p class=\"note\">" << markup_escape(kPredictionNote)
+    << "</p>\n";
+  for (const PredictionSection& p : predictions) {
+    h << "<h3>" << markup_escape(p.input.label) << "</h3>\n<p>" << p.input.scenes << " scenes from <code>"
+      << markup_escape(p.input.path) << "</code>.</p>\n<table>\n<thead><tr><th>Measure</th><th>Method</th>";
+    const PredictionTable t = prediction_table(p.input);
+    for (const std::string& c : t.columns) h << "<th>@" << markup_escape(c) << "</th>";
+    h << "</tr></thead>\n<tbody>\n";
+    for (const PredictionTable::Row& r : t.rows) {
+      h << "<tr><td>" << r.measure << "</td><td>" << markup_escape(r.method) << "</td>";
+      for (const std::string& c : r.cells) h << "<td class=\"num\">" << c << "</td>";
+      h << "</tr>\n";
+    }
+    h << "</tbody>\n</table>\n<div class=\"plots\">\n";
+    for (const Plot& plot : p.plots)
+      h << "<figure>" << img_tag(plot.png, plot.metric + " versus horizon") << "<figcaption>" << markup_escape(plot.metric)
+        << " versus horizon</figcaption></figure>\n";
+    h << "</div>\n";
+    for (const PredictionSection::Strip& s : p.strips)
+      h << "<figure>" << img_tag(s.png, s.caption) << "<figcaption>" << markup_escape(s.caption) << "</figcaption></figure>\n";
+  }
+}
+
+}  // namespace
+
+std::string html(const std::vector<ReportInput>& inputs, const std::vector<PredictionSection>& predictions,
+                 const PaperTable& table, const std::vector<Plot>& plots,
                  const std::vector<ScenarioGroup>& groups, const std::vector<std::string>& notes) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>bevsim report: "
@@ -115,6 +145,7 @@ std::string html(const std::vector<ReportInput>& inputs, const PaperTable& table
     h << "</div>\n";
   }
 
+  prediction_html(h, predictions);
   const std::vector<std::string> columns = scenario_columns(inputs);
   h << "<h2 id=\"scenarios\">Scenarios</h2>\n<table id=\"scenario-table\">\n<thead><tr><th>Scenario</th><th>Seed</th>"
        "<th>Policy</th><th>Status</th><th>distance (m)</th><th>collisions</th>";

@@ -131,4 +131,56 @@ std::optional<TrajectoryTrace> load_trajectory(const std::string& results_path, 
   return t;
 }
 
+bool is_prediction_file(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  try {
+    const json doc = json::parse(read_file(path));
+    return doc.is_object() && doc.value("format", json()) == "bevsim-prediction-1";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+PredictionInput load_prediction_input(const std::string& path) {
+  const json doc = read_json_file(path, "prediction file");
+  auto bad = [&](const std::string& field, const std::string& why) -> void {
+    throw Error(path + ": " + field + ": " + why);
+  };
+  if (!doc.is_object() || doc.value("format", json()) != "bevsim-prediction-1")
+    bad("format", "not a prediction.json of `bevsim predict` (format bevsim-prediction-1)");
+  PredictionInput in;
+  in.path = path;
+  auto text = [&](const char* key) {
+    if (!doc.contains(key) || !doc.at(key).is_string()) bad(key, "expected a string");
+    return doc.at(key).get<std::string>();
+  };
+  in.label = text("suite") + " (" + text("model") + ", " + text("actions") + " actions)";
+  if (!doc.contains("horizons_s") || !doc.at("horizons_s").is_array()) bad("horizons_s", "expected a list");
+  for (const json& h : doc.at("horizons_s")) {
+    if (!h.is_number()) bad("horizons_s", "expected numbers");
+    in.horizons_s.push_back(h.get<double>());
+  }
+  if (!doc.contains("methods") || !doc.at("methods").is_array()) bad("methods", "expected a list");
+  for (const json& m : doc.at("methods")) {
+    if (!m.is_string()) bad("methods", "expected names");
+    in.methods.push_back(m.get<std::string>());
+  }
+  if (!doc.contains("summary") || !doc.at("summary").is_object()) bad("summary", "expected an object");
+  for (const std::string& m : in.methods) {
+    const json& keys = doc.at("summary").value(m, json::object());
+    if (!keys.is_object()) bad("summary." + m, "expected an object");
+    for (const auto& [key, value] : keys.items()) {
+      if (!value.is_number()) bad("summary." + m + "." + key, "expected a number");
+      in.summary[m][key] = value.get<double>();
+    }
+  }
+  if (!doc.contains("scenes") || !doc.at("scenes").is_array()) bad("scenes", "expected a list");
+  in.scenes = doc.at("scenes").size();
+  for (const json& scene : doc.at("scenes"))
+    if (scene.is_object() && scene.contains("strip") && scene.at("strip").is_string())
+      in.strips.push_back(scene.at("strip").get<std::string>());
+  return in;
+}
+
 }  // namespace bevsim::tools

@@ -15,7 +15,37 @@
 
 namespace bevsim::tools::report_detail {
 
-std::string markdown(const std::vector<ReportInput>& inputs, const PaperTable& table, const std::vector<Plot>& plots,
+// The prediction sections: per file, its summary table, plots and strips.
+namespace {
+
+void prediction_markdown(std::ostringstream& md, const std::vector<PredictionSection>& predictions) {
+  if (predictions.empty()) return;
+  md << "## Driving-scenario prediction\n\n" << kPredictionNote << "\n\n";
+  for (const PredictionSection& p : predictions) {
+    md << "### " << md_escape(p.input.label) << "\n\n" << p.input.scenes << " scenes from `" << md_escape(p.input.path)
+       << "`.\n\n";
+    const PredictionTable t = prediction_table(p.input);
+    md << "| Measure | Method |";
+    for (const std::string& c : t.columns) md << " @" << c << " |";
+    md << "\n|---|---|";
+    for (std::size_t i = 0; i < t.columns.size(); ++i) md << "---:|";
+    md << "\n";
+    for (const PredictionTable::Row& r : t.rows) {
+      md << "| " << r.measure << " | " << md_escape(r.method) << " |";
+      for (const std::string& c : r.cells) md << " " << c << " |";
+      md << "\n";
+    }
+    md << "\n";
+    for (const Plot& plot : p.plots) md << "![" << plot.metric << " versus horizon](" << plot.file << ")\n";
+    for (const PredictionSection::Strip& s : p.strips) md << "\n![" << md_escape(s.caption) << "](" << s.file << ")\n";
+    md << "\n";
+  }
+}
+
+}  // namespace
+
+std::string markdown(const std::vector<ReportInput>& inputs, const std::vector<PredictionSection>& predictions,
+                     const PaperTable& table, const std::vector<Plot>& plots,
                      const std::vector<ScenarioGroup>& groups, const std::vector<std::string>& notes) {
   std::ostringstream md;
   md << "# bevsim report: " << suites_text(inputs) << "\n\n";
@@ -44,6 +74,7 @@ std::string markdown(const std::vector<ReportInput>& inputs, const PaperTable& t
     for (const Plot& p : plots) md << "![" << p.metric << " versus horizon](" << p.file << ")\n";
     md << "\n";
   }
+  prediction_markdown(md, predictions);
   const std::vector<std::string> columns = scenario_columns(inputs);
   md << "## Scenarios\n\n| Scenario | Seed | Policy | Status | distance (m) | collisions |";
   for (const std::string& c : columns) md << " " << c << " |";

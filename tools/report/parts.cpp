@@ -11,6 +11,7 @@
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
 #include "tools/common.hpp"
+#include "agent/prediction.hpp"
 #include "tools/report/parts.hpp"
 
 namespace bevsim::tools::report_detail {
@@ -189,6 +190,35 @@ DrivingRecord driving_record(const std::vector<ReportInput>& inputs) {
   }
   return record;
 }
+
+PredictionTable prediction_table(const PredictionInput& in) {
+  PredictionTable t;
+  for (const double h : in.horizons_s) t.columns.push_back(agent::prediction_horizon_label(h));
+  for (const char* measure : {"IoU", "MSE", "SignalIoU"})
+    for (const std::string& method : in.methods) {
+      PredictionTable::Row row{measure, method, {}};
+      const auto keys = in.summary.find(method);
+      for (const std::string& c : t.columns) {
+        const std::string key = std::string(measure) + "@" + c;
+        if (keys == in.summary.end() || !keys->second.count(key)) {
+          row.cells.push_back("—");
+          continue;
+        }
+        char text[32];
+        std::snprintf(text, sizeof text, measure == std::string("MSE") ? "%.4f" : "%.3f", keys->second.at(key));
+        row.cells.push_back(text);
+      }
+      t.rows.push_back(row);
+    }
+  return t;
+}
+
+const char* const kPredictionNote =
+    "Means over the predicted scenes. From the ground truth at t0 (K frames of history), the model predicts the "
+    "dynamic channels (actors, signals) of each next BEV autoregressively, the map coming from the experience "
+    "rasterizer; copy_last holds the t0 dynamics still and cv moves each actor of t0 at its own velocity. IoU: "
+    "the actor channel above 0.25 (every actor class; higher is better); SignalIoU: the signal channel above 0.15; "
+    "MSE: both dynamic channels (lower is better). Strips: rows gt, pr (the model), cv; columns at 1 s steps.";
 
 const char* const kDrivingRecordNote =
     "Suite means over scenarios. The planner columns are shares of the policy's decisions by the "

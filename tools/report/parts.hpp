@@ -62,6 +62,29 @@ struct Plot {
   std::string metric, file, png;
 };
 
+// A prediction file's part of the report: its methods' IoU, MSE and signal IoU versus horizon,
+// its summary table, and the strips of its first kReportStrips scenes.
+struct PredictionSection {
+  PredictionInput input;
+  std::vector<Plot> plots;
+  struct Strip {
+    std::string file, png, caption;
+  };
+  std::vector<Strip> strips;
+};
+inline constexpr std::size_t kReportStrips = 6;
+// The summary table of a prediction section: rows method x measure, columns the horizons.
+struct PredictionTable {
+  std::vector<std::string> columns;  // "0.5s", ...
+  struct Row {
+    std::string measure, method;
+    std::vector<std::string> cells;  // formatted, "—" when missing
+  };
+  std::vector<Row> rows;
+};
+PredictionTable prediction_table(const PredictionInput& in);
+extern const char* const kPredictionNote;
+
 // The driving record: per input, how far it got and how its decisions went through the planner,
 // so that a policy that stalls (brakes for seconds on end, or covers little ground) shows at a
 // glance. Rows are inputs; cells are formatted text ("—" when the input lacks the metric).
@@ -79,10 +102,12 @@ std::string suites_text(const std::vector<ReportInput>& inputs);
 extern const char* const kTableNote;
 
 // The pages, one per format (tools/report/markdown.cpp, html.cpp, report.cpp).
-std::string markdown(const std::vector<ReportInput>& inputs, const PaperTable& table,
+std::string markdown(const std::vector<ReportInput>& inputs, const std::vector<PredictionSection>& predictions,
+                     const PaperTable& table,
                      const std::vector<Plot>& plots, const std::vector<ScenarioGroup>& groups,
                      const std::vector<std::string>& notes);
-std::string html(const std::vector<ReportInput>& inputs, const PaperTable& table,
+std::string html(const std::vector<ReportInput>& inputs, const std::vector<PredictionSection>& predictions,
+                 const PaperTable& table,
                  const std::vector<Plot>& plots, const std::vector<ScenarioGroup>& groups,
                  const std::vector<std::string>& notes);
 json report_json(const std::vector<ReportInput>& inputs, const PaperTable& table,

@@ -293,7 +293,8 @@ ScenarioPicture scenario_picture(const std::string& title, const std::vector<Pic
   return out;
 }
 
-cv::Mat horizon_plot(const std::string& title, const std::vector<HorizonSeries>& series, std::optional<double> y_max) {
+cv::Mat horizon_plot(const std::string& title, const std::vector<double>& horizons_s,
+                     const std::vector<HorizonSeries>& series, std::optional<double> y_max) {
   const int W = 640, H = 380, left = 70, right = 160, top = 40, bottom = 50;
   const int pw = W - left - right, ph = H - top - bottom;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -302,7 +303,7 @@ cv::Mat horizon_plot(const std::string& title, const std::vector<HorizonSeries>&
     for (const auto& v : s.values)
       if (v) vmax = std::max(vmax, *v);
   const double ymax = y_max && *y_max >= vmax ? *y_max : vmax > 0 ? nice_ceil(vmax * 1.05) : 1.0;
-  const double xmax = 4.25;
+  const double xmax = (horizons_s.empty() ? 4.0 : *std::max_element(horizons_s.begin(), horizons_s.end())) * 1.0625;
   auto px = [&](double t_s, double v) {
     return cv::Point2d(left + t_s / xmax * pw, top + ph - std::clamp(v / ymax, 0.0, 1.0) * ph);
   };
@@ -317,7 +318,7 @@ cv::Mat horizon_plot(const std::string& title, const std::vector<HorizonSeries>&
     put_text(img, text, cv::Point(static_cast<int>(p.x) - w - 8, static_cast<int>(p.y) + 5), 0.42, kText);
   }
   cv::line(img, px(0, 0), px(0, ymax), kText, 1);
-  for (double t : kPaperHorizonsS) {
+  for (double t : horizons_s) {
     const cv::Point2d p = px(t, 0);
     cv::line(img, p, p + cv::Point2d(0, 5), kText, 1);
     char text[16];
@@ -332,11 +333,11 @@ cv::Mat horizon_plot(const std::string& title, const std::vector<HorizonSeries>&
   for (std::size_t i = 0; i < series.size(); ++i) {
     const HorizonSeries& s = series[i];
     const int thickness = 2 + 2 * static_cast<int>(std::min<std::size_t>(series.size() - 1 - i, 3));
-    for (std::size_t k = 0; k < s.values.size(); ++k) {
+    for (std::size_t k = 0; k < s.values.size() && k < horizons_s.size(); ++k) {
       if (!s.values[k]) continue;
-      const cv::Point2d p = px(kPaperHorizonsS[k], *s.values[k]);
+      const cv::Point2d p = px(horizons_s[k], *s.values[k]);
       if (k > 0 && s.values[k - 1])
-        cv::line(img, fixed_point(px(kPaperHorizonsS[k - 1], *s.values[k - 1])), fixed_point(p), s.colour,
+        cv::line(img, fixed_point(px(horizons_s[k - 1], *s.values[k - 1])), fixed_point(p), s.colour,
                  thickness, cv::LINE_AA, kShift);
       cv::circle(img, fixed_point(p), (thickness / 2 + 3) * static_cast<int>(kSubpixel), s.colour, cv::FILLED,
                  cv::LINE_AA, kShift);

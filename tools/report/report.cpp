@@ -12,6 +12,7 @@
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
 #include "tools/common.hpp"
+#include "agent/prediction.hpp"
 #include "tools/report/parts.hpp"
 #include "sim/sumo/sumo_world.hpp"
 #include "sim/world/scenario.hpp"
@@ -20,7 +21,8 @@ namespace bevsim::tools {
 
 namespace report_detail {
 
-json report_json(const std::vector<ReportInput>& inputs, const PaperTable& table, const std::vector<std::string>& notes) {
+json report_json(const std::vector<ReportInput>& inputs, const std::vector<PredictionSection>& predictions,
+                 const PaperTable& table, const std::vector<std::string>& notes) {
   json j;
   j["format"] = "bevsim-report-1";
   j["inputs"] = json::array();
@@ -36,6 +38,10 @@ json report_json(const std::vector<ReportInput>& inputs, const PaperTable& table
                                                   : json(nullptr);
     j["paper_table"].push_back({{"metric", row.metric}, {"policy", row.label}, {"cells", cells}});
   }
+  j["predictions"] = json::array();
+  for (const PredictionSection& p : predictions)
+    j["predictions"].push_back({{"file", p.input.path}, {"label", p.input.label}, {"scenes", p.input.scenes},
+                                {"summary", p.input.summary}});
   j["notes"] = notes;
   return j;
 }
@@ -45,16 +51,75 @@ json report_json(const std::vector<ReportInput>& inputs, const PaperTable& table
 using namespace report_detail;
 namespace fs = std::filesystem;
 
-ReportSummary write_report(const std::vector<std::string>& results_paths, const ReportOptions& options) {
-  if (results_paths.empty()) throw Error("report: no results files given");
+namespace {
+
+// The plots and strips of one prediction file (its strips are read from beside it).
+PredictionSection prediction_section(PredictionInput in, std::size_t index, std::vector<std::string>& notes) {
+  PredictionSection section;
+  const std::string tag = "prediction" + std::to_string(index + 1);
+  const cv::Scalar colours[3] = {policy_colour(0), policy_colour(1), policy_colour(2)};
+  for (const char* measure : {"IoU", "MSE", "SignalIoU"}) {
+    std::vector<HorizonSeries> series;
+    for (std::size_t m = 0; m < in.methods.size(); ++m) {
+      HorizonSeries s{in.methods[m], colours[m % 3], {}};
+      const auto keys = in.summary.find(in.methods[m]);
+      for (const double h : in.horizons_s) {
+        const std::string key = std::string(measure) + "@" + agent::prediction_horizon_label(h);
+        if (keys != in.summary.end() && keys->second.count(key))
+          s.values.push_back(keys->second.at(key));
+        else
+          s.values.push_back(std::nullopt);
+      }
+      series.push_back(s);
+    }
+    const std::string file = "plots/" + tag + "-" + measure + ".png";
+    const std::optional<double> y_max = std::string(measure) == "MSE" ? std::nullopt : std::optional<double>(1.0);
+    section.plots.push_back({measure, file,
+                             encode_png(horizon_plot(std::string(measure) + " versus horizon: " + in.label,
+                                                     in.horizons_s, series, y_max),
+                                        file)});
+  }
+  const fs::path folder = fs::path(in.path).parent_path();
+  for (std::size_t i = 0; i < in.strips.size() && i < kReportStrips; ++i) {
+    const std::string from = (folder / in.strips[i]).string();
+    std::error_code ec;
+    if (!fs::is_regular_file(from, ec)) {
+      notes.push_back(in.path + ": strip " + in.strips[i] + " not found");
+      continue;
+    }
+    section.strips.push_back({"plots/" + tag + "-" + fs::path(in.strips[i]).filename().string(), read_file(from),
+                              fs::path(in.strips[i]).stem().string()});
+  }
+  section.input = std::move(in);
+  return section;
+}
+
+}  // namespace
+
+ReportSummary write_report(const std::vector<std::string>& paths, const ReportOptions& options) {
+  if (paths.empty()) throw Error("report: no results files given");
+  std::vector<std::string> results_paths, prediction_paths;
+  for (const std::string& path : paths) (is_prediction_file(path) ? prediction_paths : results_paths).push_back(path);
   if (options.out_dir.empty()) throw Error("--out: the output folder is empty");
   if (!options.labels.empty() && options.labels.size() != results_paths.size())
     throw Error("--label: " + std::to_string(options.labels.size()) + " labels for " +
-                std::to_string(results_paths.size()) + " results files");
+                std::to_string(results_paths.size()) + " results files (prediction files take none)");
+  for (std::size_t i = 0; i < options.labels.size(); ++i) {
+    if (options.labels[i].empty()) throw Error("--label: label " + std::to_string(i + 1) + " is empty");
+    for (std::size_t j = 0; j < i; ++j)
+      if (options.labels[j] == options.labels[i])
+        throw Error("--label: `" + options.labels[i] + "` is given twice; the report could not tell the inputs apart");
+  }
 
   // 1. Every input, before anything is written.
   std::vector<ReportInput> inputs;
-  for (const std::string& path : results_paths) inputs.push_back(load_report_input(path));
+  for (const std::string& path : results_paths) {
+    inputs.push_back(load_report_input(path));
+    if (inputs.back().scenarios.empty())
+      throw Error(path + ": scenarios: the results file has none, so there is nothing to report");
+  }
+  std::vector<PredictionInput> prediction_inputs;
+  for (const std::string& path : prediction_paths) prediction_inputs.push_back(load_prediction_input(path));
   const std::vector<std::string> labels = options.labels.empty() ? unique_labels(inputs) : options.labels;
   for (std::size_t i = 0; i < inputs.size(); ++i) inputs[i].label = labels[i];
 
@@ -132,7 +197,8 @@ ReportSummary write_report(const std::vector<std::string>& results_paths, const 
     std::vector<HorizonSeries> series;
     bool any = false;
     for (std::size_t i = 0; i < inputs.size(); ++i) {
-      HorizonSeries s{inputs[i].label, policy_colour(i), {}};
+      HorizonSeries s{inputs[i].label, policy_colour(i),
+                      std::vector<std::optional<double>>(kPaperHorizonsS.size())};
       for (std::size_t c = 0; c < kPaperHorizonsS.size(); ++c) {
         const auto it = inputs[i].summary.find(metric_key(metric, kPaperHorizonsS[c]));
         if (it == inputs[i].summary.end()) continue;
@@ -146,9 +212,14 @@ ReportSummary write_report(const std::vector<std::string>& results_paths, const 
     const std::string file = std::string("plots/horizon-") + metric + ".png";
     const std::optional<double> y_max =
         metric_info(metric).aggregate == MetricAggregate::share ? std::optional<double>(1.0) : std::nullopt;
-    plots.push_back({metric, file, encode_png(horizon_plot(title, series, y_max), file)});
+    const std::vector<double> horizons(kPaperHorizonsS.begin(), kPaperHorizonsS.end());
+    plots.push_back({metric, file, encode_png(horizon_plot(title, horizons, series, y_max), file)});
   }
-  if (plots.empty()) notes.push_back("no input has per-horizon metrics, so there are no metric plots");
+  if (plots.empty() && !inputs.empty())
+    notes.push_back("no input has per-horizon metrics, so there are no metric plots");
+  std::vector<PredictionSection> predictions;
+  for (std::size_t i = 0; i < prediction_inputs.size(); ++i)
+    predictions.push_back(prediction_section(std::move(prediction_inputs[i]), i, notes));
 
   // 5. The files.
   const PaperTable table = paper_table(inputs);
@@ -158,13 +229,17 @@ ReportSummary write_report(const std::vector<std::string>& results_paths, const 
     summary.files.push_back(rel);
   };
   for (const Plot& p : plots) write(p.file, p.png);
+  for (const PredictionSection& p : predictions) {
+    for (const Plot& plot : p.plots) write(plot.file, plot.png);
+    for (const PredictionSection::Strip& s : p.strips) write(s.file, s.png);
+  }
   for (const ScenarioGroup& g : groups)
     if (!g.picture.empty()) write(g.picture, g.png);
   write("summary.csv", summary_csv(inputs));
   write("scenarios.csv", scenarios_csv(inputs));
-  write("report.json", dump_json(report_json(inputs, table, notes)));
-  write("report.md", markdown(inputs, table, plots, groups, notes));
-  write("index.html", html(inputs, table, plots, groups, notes));
+  write("report.json", dump_json(report_json(inputs, predictions, table, notes)));
+  write("report.md", markdown(inputs, predictions, table, plots, groups, notes));
+  write("index.html", html(inputs, predictions, table, plots, groups, notes));
   summary.notes = notes;
   return summary;
 }

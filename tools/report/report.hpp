@@ -3,6 +3,8 @@
 // and provenance, written as DIR/report.md, a self-contained DIR/index.html (inline CSS, images
 // as data: URIs), DIR/report.json and CSVs.
 //
+// prediction.json files of `bevsim predict` may be given too: each adds a section (summary table,
+// IoU/MSE/signal IoU versus horizon for model, copy_last and cv, and its first strips).
 // Inputs, per results file RESULTS in folder D (as `bevsim run` / `bevsim eval-open` write them):
 //   RESULTS                  {"format", "suite", "policy", "scenarios": [...], "summary": {"metrics"}}
 //   D/run.json               provenance (optional): bevsim_version, git_commit, model_hash, ...
@@ -64,6 +66,25 @@ struct TrajectoryTrace {
 // Throws bevsim::Error naming the file when it exists but is not a valid trace.
 std::optional<TrajectoryTrace> load_trajectory(const std::string& results_path, const std::string& name,
                                                int seed);
+
+// A prediction.json written by `bevsim predict` (format bevsim-prediction-1).
+struct PredictionInput {
+  std::string path;
+  std::string label;                 // "<suite> (<model>, <actions> actions)"
+  std::vector<double> horizons_s;    // the scored horizons
+  std::vector<std::string> methods;  // "model", "copy_last", "cv"
+  // method -> key ("IoU@2s", "MSE@6s", "SignalIoU@1s") -> mean over the scenes
+  std::map<std::string, std::map<std::string, double>> summary;
+  std::vector<std::string> strips;   // the scenes' strip PNGs, relative to the file's folder
+  std::size_t scenes = 0;
+};
+
+// Whether `path` holds a JSON document whose `format` is bevsim-prediction-1 (false for anything
+// else, including a file that is not JSON: load_report_input says what is wrong with it).
+bool is_prediction_file(const std::string& path);
+// Reads a prediction.json, checking every field it uses. Throws bevsim::Error naming the file and
+// the field.
+PredictionInput load_prediction_input(const std::string& path);
 
 // ---- the paper's table -----------------------------------------------------------------------
 
@@ -146,17 +167,18 @@ struct ScenarioPicture {
 ScenarioPicture scenario_picture(const std::string& title, const std::vector<PictureTrace>& traces,
                                  const RoadMap* map, const std::string& map_note, int longest_side_px = 900);
 
-// One series of a metric-versus-horizon plot; `values[i]` belongs to kPaperHorizonsS[i].
+// One series of a metric-versus-horizon plot; `values[i]` belongs to the plot's horizons[i].
 struct HorizonSeries {
   std::string label;
   cv::Scalar colour;  // BGR
-  std::array<std::optional<double>, kPaperHorizonsS.size()> values;
+  std::vector<std::optional<double>> values;
 };
 
 // A line plot of a metric against the horizon (s), one line per series, with axes and legend.
-// The y axis starts at 0 and ends at `y_max` (1 for shares) or a round number above the data.
-cv::Mat horizon_plot(const std::string& title, const std::vector<HorizonSeries>& series,
-                     std::optional<double> y_max = std::nullopt);
+// The x axis ticks are `horizons_s`; the y axis starts at 0 and ends at `y_max` (1 for shares)
+// or a round number above the data.
+cv::Mat horizon_plot(const std::string& title, const std::vector<double>& horizons_s,
+                     const std::vector<HorizonSeries>& series, std::optional<double> y_max = std::nullopt);
 
 // The BGR colour of the i-th input (a fixed palette without red, which marks collisions).
 cv::Scalar policy_colour(std::size_t i);

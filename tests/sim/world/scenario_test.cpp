@@ -134,6 +134,21 @@ TEST(Scenario, BadFilesNameFileLineFieldAndReason) {
        "sumo_args: `--net-file=a.xml` is set by bevsim"},
       {"ego_not_a_map", "name: x\n" + net + "ego: veh1\n", "ego: expected a mapping"},
       {"not_a_map", "- a\n- b\n", "(scenario): expected a mapping"},
+      // checks: (the metric names are checked against the registry by the commands, see
+      // tests/sim/score/behaviour_test.cpp and tests/tools/bad_input_test.cpp).
+      {"check_bound_not_a_number", "name: x\n" + net + ego + "checks:\n  red_light: {max: none}\n",
+       ":6: checks.red_light.max: cannot read 'none' as a number"},
+      {"check_unknown_bound", "name: x\n" + net + ego + "checks:\n  red_light: {most: 0}\n",
+       ":6: checks.red_light.most: unknown field"},
+      {"check_without_bound", "name: x\n" + net + ego + "checks:\n  red_light: {}\n",
+       ":6: checks.red_light: give `min:`, `max:` or both"},
+      {"check_min_above_max", "name: x\n" + net + ego + "checks:\n  progress: {min: 5, max: 1}\n",
+       ":6: checks.progress: min is above max"},
+      {"check_not_a_map", "name: x\n" + net + ego + "checks:\n  red_light: 0\n",
+       ":6: checks.red_light: expected a mapping"},
+      {"check_twice", "name: x\n" + net + ego + "checks:\n  red_light: {max: 0}\n  red_light@full: {max: 1}\n",
+       ":7: checks.red_light@full: the metric red_light@full is checked twice"},
+      {"checks_a_list", "name: x\n" + net + ego + "checks: [red_light]\n", ":5: checks: expected a mapping"},
       {"empty", "", "empty document"},
   };
   for (const BadCase& c : cases) {
@@ -142,6 +157,20 @@ TEST(Scenario, BadFilesNameFileLineFieldAndReason) {
     EXPECT_NE(message.find(path), std::string::npos) << c.label << ": " << message;
     EXPECT_NE(message.find(c.expected), std::string::npos) << c.label << ": got `" << message << "`";
   }
+}
+
+TEST(Scenario, ReadsChecksAsMetricKeysWithBounds) {
+  const Scenario s = load_scenario(write_temp(
+      "checks.yaml", kGood + "checks:\n  red_light: {max: 0}\n  progress@full: {min: 10.5}\n  CR@4s: {min: 0, max: 0}\n"));
+  ASSERT_EQ(s.checks.size(), 3u);  // by key
+  EXPECT_EQ(s.checks[0].metric, "CR@4s");
+  EXPECT_EQ(*s.checks[0].min, 0.0);
+  EXPECT_EQ(s.checks[1].metric, "progress@full");
+  EXPECT_EQ(*s.checks[1].min, 10.5);
+  EXPECT_FALSE(s.checks[1].max);
+  EXPECT_EQ(s.checks[2].metric, "red_light@full");
+  EXPECT_EQ(*s.checks[2].max, 0.0);
+  EXPECT_EQ(s.checks[2].line, 11);
 }
 
 TEST(Scenario, MissingFileIsAnError) {

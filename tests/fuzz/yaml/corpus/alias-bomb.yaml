@@ -1,4 +1,4 @@
-# Hangs: YAML aliases that expand to 10^9 nodes; check_keys walks every expansion.
+# Once hung: YAML aliases that expand to 10^9 nodes (check_keys stops at 100000).
 name: bomb
 a0: &a0 [x, x, x, x, x, x, x, x, x, x]
 a1: &a1 [*a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0]
