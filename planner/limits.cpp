@@ -23,6 +23,7 @@ Limits Limits::from_vtype(double accel, double decel, double emergency_decel, do
   limits.emergency_decel = std::max(emergency_decel, decel);
   limits.lat_accel = limits.emergency_decel;
   limits.wheelbase = kWheelbasePerLength * length;
+  limits.creep_speed = std::min(limits.creep_speed, limits.v_max);  // a vType slower than a creep
   return limits;
 }
 
@@ -37,9 +38,9 @@ std::string Limits::validate() const {
   if (!positive(lat_accel)) return "limits.lat_accel: must be finite and > 0";
   if (!std::isfinite(steer_max) || !(steer_max > 0.0) || !(steer_max < M_PI / 2))
     return "limits.steer_max: must be in (0, pi/2)";
-  if (!positive(wheelbase)) return "limits.wheelbase: must be finite and > 0";
-  if (!std::isfinite(creep_speed) || !(creep_speed >= 0.0))
-    return "limits.creep_speed: must be finite and >= 0";
+  if (!positive(wheelbase) || wheelbase > 100.0) return "limits.wheelbase: must be finite, > 0 and at most 100 m";
+  if (!std::isfinite(creep_speed) || !(creep_speed >= 0.0) || creep_speed > v_max)
+    return "limits.creep_speed: must be finite, >= 0 and at most limits.v_max";
   return "";
 }
 

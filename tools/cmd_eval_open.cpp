@@ -167,7 +167,10 @@ int eval_command(const EvalArgs& args) {
   });
   if (args.max_samples > 0 && refs.size() > static_cast<std::size_t>(args.max_samples))
     refs.resize(static_cast<std::size_t>(args.max_samples));
-  if (refs.empty()) throw Error("--data: no samples in split `" + args.split + "`");
+  if (refs.empty())
+    throw Error("--data: no samples in split `" + args.split + "` (see --split, --val-fraction and --val-family; a "
+                "sample needs a scene of at least --context + 40 frames, here " + std::to_string(config.context_steps + 40) +
+                ")");
 
   agent::SampleBuilder builder(dataset);
   std::map<std::size_t, RoadMap> maps;

@@ -63,6 +63,10 @@ class RequestReader {
   planner::PlanRequest read() const {
     const json doc = read_json_file(path_, "plan request");
     if (!doc.is_object()) throw Error(path_ + ": the top level must be a JSON object");
+    for (const auto& item : doc.items())
+      if (item.key() != "initial" && item.key() != "waypoints" && item.key() != "dt" && item.key() != "final" &&
+          item.key() != "limits")
+        fail(item.key(), "unknown; known: initial, waypoints, dt, final, limits");
 
     planner::PlanRequest request;
     const json& initial = object(doc, "initial", "initial");
@@ -72,7 +76,10 @@ class RequestReader {
       request.a0 =
           Eigen::Vector2d(number(initial, "ax", "initial.ax"), number(initial, "ay", "initial.ay"));
     }
-    if (initial.contains("theta")) request.theta0 = number(initial, "theta", "initial.theta");
+    if (initial.contains("theta")) {
+      request.theta0 = number(initial, "theta", "initial.theta");
+      if (std::fabs(*request.theta0) > 1e6) fail("initial.theta", "beyond +-1e6 rad; give the heading in radians");
+    }
 
     if (!doc.contains("waypoints")) fail("waypoints", "missing");
     const json& waypoints = doc.at("waypoints");

@@ -156,7 +156,8 @@ class Predictor {
           into["SignalIoU@" + tag] = s.signal_iou;
         }
       }
-      const bool column = h % static_cast<int>(std::lround(1.0 / dt)) == 0;
+      // Columns at 1 s steps, and the last step when the horizon is shorter than a second.
+      const bool column = h % static_cast<int>(std::lround(1.0 / dt)) == 0 || (h == steps && steps * dt < 1.0);
       if (!column && !args_.video) continue;
       cv::Mat gt = picture(raster, ego.pose, truth.data.data() + plane, 2);
       cv::Mat pr = picture(raster, ego.pose, rollout.dyn_at(h), 2);

@@ -137,6 +137,7 @@ int record_command(const RecordArgs& args) {
         r.seed = item.seed;
         r.policy = "expert";
         r.ticks = s.frames;
+        r.ego_distance_m = s.ego_distance_m;
         r.counters["scenes"] = static_cast<double>(s.scenes);
         r.counters["scene_hours"] = s.scene_hours;
         return r;

@@ -50,7 +50,13 @@ int regress_command(const RegressArgs& args) {
   Suite suite = load_suite(args.suite);
   check_suite_checks(suite);
   const bool sharded = !args.shard.empty();
-  if (sharded) suite.items = shard_items(suite.items, args.shard);
+  if (sharded) {
+    const std::size_t all = suite.items.size();
+    suite.items = shard_items(suite.items, args.shard);
+    if (suite.items.empty())
+      throw Error("--shard " + args.shard + ": this slice of the suite's " + std::to_string(all) +
+                  " item(s) is empty; use fewer shards");
+  }
   if (args.baseline.empty())
     throw Error(args.update_baseline
                     ? "--update-baseline: give --baseline FILE to write"
@@ -115,7 +121,15 @@ int regress_command(const RegressArgs& args) {
     }
     write_file_atomic(args.baseline, dump_json(current));
     std::printf("regress: wrote baseline %s\n", args.baseline.c_str());
-    return 0;
+    // A failed check is a finding whatever the baseline: say so, and exit 1.
+    int failed_checks = 0;
+    for (const ScenarioResult& r : results)
+      for (const CheckResult& c : r.checks)
+        if (!c.passed) {
+          std::printf("regress: FAILED check: %s seed=%d: %s\n", r.name.c_str(), r.seed, describe_check(c).c_str());
+          ++failed_checks;
+        }
+    return failed_checks > 0 ? 1 : 0;
   }
   CompareOptions compare;
   compare.allow_new = args.allow_new;

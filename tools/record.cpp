@@ -1,6 +1,7 @@
 #include "tools/record.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <vector>
 
@@ -24,7 +25,9 @@ RecordStats record_item(LogWriter& writer, const SuiteItem& item, const RecordOp
   std::map<std::string, std::pair<std::int64_t, std::int64_t>> stay;
   writer.begin_run(info);
   try {
-    for (const Frame& frame : run.frames) {
+    for (std::size_t i = 0; i < run.frames.size(); ++i) {
+      const Frame& frame = run.frames[i];
+      if (i > 0) stats.ego_distance_m += (frame.ego.pose.position() - run.frames[i - 1].ego.pose.position()).norm();
       const std::int64_t index = writer.add_frame(frame);
       auto seen = [&](const Actor& a) {
         if (a.kind != ActorKind::vehicle) return;
@@ -75,9 +78,19 @@ int remove_stale_parts(const std::string& out) {
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (name.rfind(prefix, 0) != 0) continue;
-    // A folder is this version's, tagged with its owner; a plain file is an older version's part.
+    // A folder is this version's, tagged with its owner; a plain file is an older version's part
+    // only when it is a SQLite database (or its -wal/-shm), never any file that matches the name.
     std::error_code kind;
-    if (it->is_directory(kind) && !stale_scratch(name.substr(prefix.size()))) continue;
+    if (it->is_directory(kind)) {
+      if (!stale_scratch(name.substr(prefix.size()))) continue;
+    } else {
+      const bool side_file = name.size() > 4 && (name.compare(name.size() - 4, 4, "-wal") == 0 ||
+                                                  name.compare(name.size() - 4, 4, "-shm") == 0);
+      std::string head(16, '\0');
+      std::ifstream in(it->path(), std::ios::binary);
+      if (!in.read(head.data(), 16)) head.clear();
+      if (!side_file && head != std::string("SQLite format 3\0", 16)) continue;
+    }
     stale.push_back(it->path());
   }
   int removed = 0;

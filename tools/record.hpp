@@ -20,6 +20,7 @@ struct RecordStats {
   long frames = 0;  // frames written (one per tick of the run)
   long scenes = 0;  // scenes written
   double scene_hours = 0.0;  // h of driving in those scenes
+  double ego_distance_m = 0.0;  // path length of the scenario's ego over the run
 };
 
 // Runs one scenario (expert ego, reactive background) and writes it to `writer` as one run,

@@ -78,6 +78,9 @@ std::int64_t scene_from_row(const Connection& c, sqlite3_stmt* s, SceneMeta& m) 
   const std::int64_t run_frames = sqlite3_column_int64(s, 13);
   if (m.scenario.empty() || m.ego_id.empty() || m.network_path.empty())
     corrupt("an empty scenario, ego id or network");
+  // `record` only writes scenario names that are file names; others would reach output paths.
+  if (const std::string why = file_name_problem(m.scenario); !why.empty())
+    corrupt("run.scenario `" + m.scenario + "` " + why);
   if (!std::isfinite(m.dt) || m.dt <= 0.0)
     corrupt("run.dt " + std::to_string(m.dt) + " is not a positive tick");
   if (!std::isfinite(m.duration_s) || m.duration_s < 0.0)
@@ -216,6 +219,7 @@ LogReader::~LogReader() = default;
 LogReader LogReader::open(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
+  if (path.empty()) throw Error("cannot open log: the path is empty");
   if (!fs::exists(path, ec)) throw Error(path + ": cannot open log: no such file");
   if (!fs::is_regular_file(path, ec)) throw Error(path + ": cannot open log: not a regular file");
   check_sqlite_header(path);

@@ -114,6 +114,9 @@ void prepare_output_dir(const std::string& dir, const std::string& what) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw Error(what + ": " + dir + ": exists and is not a folder");
+  if (fs::is_symlink(fs::symlink_status(dir, ec)) && !fs::exists(dir, ec))
+    throw Error(what + ": " + dir + ": a symbolic link to " + fs::read_symlink(dir, ec).string() +
+                ", which does not exist");
   fs::create_directories(dir, ec);
   if (ec) throw Error(what + ": " + dir + ": cannot create the folder: " + ec.message());
   probe_writable(dir, what);

@@ -1,5 +1,6 @@
 #include "sim/world/results.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -149,8 +150,12 @@ ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
     bad_field("seed", "an integer", seed);
   r.seed = seed.get<int>();
   if (r.seed < 0) bad_field("seed", "an integer >= 0 (a SUMO seed)", seed);
-  if (const std::string why = file_name_problem(r.name); !why.empty())
-    throw Error("name: `" + r.name + "` " + why + " (scenario names become file names)");
+  // Names become parts of file names (trajectories/<name>-s<seed>.json): nothing that leaves a
+  // folder. (eval-open's "<scenario>:<ego>" is fine.)
+  const bool control = std::any_of(r.name.begin(), r.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+  if (r.name.empty() || r.name[0] == '.' || r.name.find_first_of("/\\") != std::string::npos || control)
+    throw Error("name: `" + r.name + "` is empty, starts with `.` or holds `/`, `\\` or a control byte "
+                "(scenario names become file names)");
   r.policy = string_field(j, "policy", "");
   r.status = string_field(j, "status", "ok");
   if (r.status != "ok" && r.status != "failed")
@@ -184,6 +189,8 @@ ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
         out.value = optional_number("value");
         out.min = optional_number("min");
         out.max = optional_number("max");
+        for (const CheckResult& other : r.checks)
+          if (other.metric == out.metric) throw Error("metric: " + out.metric + " is checked twice");
         r.checks.push_back(out);
       } catch (const Error& err) {
         throw Error(where + "." + err.what());

@@ -172,6 +172,7 @@ std::string resolve(const fs::path& base_dir, const std::string& p) {
 std::string input_file(const Reader& r, const YAML::Node& at, const std::string& field,
                        const fs::path& dir, const std::string& entry) {
   if (entry.empty()) r.fail(at, field, "an empty file name");
+  if (entry.find('\0') != std::string::npos) r.fail(at, field, "the file name holds a NUL byte");
   const std::string path = resolve(dir, entry);
   std::error_code ec;
   if (!fs::exists(path, ec)) r.fail(at, field, "file not found: " + path);

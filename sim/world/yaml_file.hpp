@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <string>
 #include <type_traits>
@@ -57,6 +58,11 @@ class YamlReader {
     }
     if constexpr (std::is_floating_point_v<T>) {
       if (!std::isfinite(value)) fail(n, field, "'" + n.Scalar() + "' is not a finite number");
+      // 1e-400 reads as 0 (or a denormal): a value this small was not meant.
+      if (value != 0 && std::fabs(value) < std::numeric_limits<double>::min())
+        fail(n, field, "'" + n.Scalar() + "' is too small for a double");
+      if (value == 0 && n.Scalar().find_first_of("123456789") < n.Scalar().find_first_of("eE"))
+        fail(n, field, "'" + n.Scalar() + "' is too small for a double (it would read as 0)");
     }
     return value;
   }

@@ -51,6 +51,20 @@ std::string results(const std::function<void(json&)>& edit) {
   return doc.dump(2);
 }
 
+// A prediction.json of one scene, as `bevsim predict` writes it: `strip` (none when empty) and
+// the model's IoU@1s.
+std::string prediction_json(const std::string& strip, double model_iou = 0.5) {
+  json scores = {{"IoU@1s", model_iou}, {"MSE@1s", 0.01}, {"SignalIoU@1s", 1.0}};
+  json scene = {{"scenario", "s"}, {"seed", 1}, {"t0_tick", 7},
+                {"metrics", {{"model", scores}, {"copy_last", scores}, {"cv", scores}}}};
+  if (!strip.empty()) scene["strip"] = strip;
+  json summary = {{"scenes", 1}, {"model", {{"IoU@1s", 0.5}}}};
+  return json{{"format", "bevsim-prediction-1"}, {"suite", "s"}, {"model", "m.pt"}, {"actions", "logged"},
+              {"horizon_s", 1.0}, {"horizons_s", {1.0}}, {"methods", {"model", "copy_last", "cv"}},
+              {"scenes", {scene}}, {"summary", summary}}
+      .dump(2);
+}
+
 // ---- logs -----------------------------------------------------------------------------------
 
 using bevsim::test::exec_sql;
@@ -955,16 +969,72 @@ std::vector<Case> cases() {
       {"MergeNameLeavesTheFolder",
        "merge {dir}/r.json --out {dir}/m.json",
        2,
-       {"{dir}/r.json: scenarios[0]: name: `../../x` must not start with `.`"},
+       {"{dir}/r.json: scenarios[0]: name: `../../x` is empty, starts with `.` or holds `/`"},
        {{"r.json", results([](json& d) { d["scenarios"][0]["name"] = "../../x"; })}}},
       {"ReportEmptyLabel",
        "report {fx}/results.json --no-map --out {dir}/rep --label ''",
        2,
        {"--label: label 1 is empty"}},
       {"ReportSameLabelTwice",
-       "report {fx}/results.json {fx}/results.json --no-map --out {dir}/rep --label a,a",
+       "report {fx}/results.json {dir}/r.json --no-map --out {dir}/rep --label a,a --allow-different-scenarios",
        2,
-       {"--label: `a` is given twice"}},
+       {"--label: `a` is given twice"},
+       {{"r.json", results([](json&) {})}}},
+      {"CheckBoundUnderflows",
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:8: checks.red_light.max: '1e-400' is too small for a double"},
+       {{"s.yaml", scenario("name: s", "checks:\n  red_light: {max: 1e-400}\n")}}},
+      {"PlanUnknownField",
+       "plan --in {dir}/p.json",
+       2,
+       {"{dir}/p.json: field 'extra': unknown; known: initial, waypoints, dt, final, limits"},
+       {{"p.json", R"({"initial": {"x": 0, "y": 0, "vx": 1, "vy": 0}, "waypoints": [[1, 0]], "dt": 0.1, "extra": 1})"}}},
+      {"PlanCreepAboveVmax",
+       "plan --in {dir}/p.json",
+       2,
+       {"limits.creep_speed: must be finite, >= 0 and at most limits.v_max"},
+       {{"p.json", R"({"initial": {"x": 0, "y": 0, "vx": 1, "vy": 0}, "waypoints": [[1, 0]], "dt": 0.1, "limits": {"creep_speed": 1e6}})"}}},
+      {"MergeCheckTwice",
+       "merge {dir}/r.json --out {dir}/m.json",
+       2,
+       {"{dir}/r.json: scenarios[0]: checks[1].metric: red_light@full is checked twice"},
+       {{"r.json", results([](json& d) {
+          const json c = {{"metric", "red_light@full"}, {"passed", true}, {"value", 0}, {"max", 0}};
+          d["scenarios"][0]["checks"] = json::array({c, c});
+        })}}},
+      {"LogScenarioNameLeaves",
+       "logs info {dir}/l.db",
+       2,
+       {"{dir}/l.db: corrupt log: scene 1: run.scenario `../../x` must not start with `.`"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         exec_sql(dir + "/l.db", "UPDATE run SET scenario = '../../x'");
+       }},
+      {"RegressShardEmpty",
+       "regress {fx}/scenario.yaml --policy expert --out {dir}/out --baseline {fx}/results.json --shard 2/2",
+       2,
+       {"--shard 2/2: this slice of the suite's 1 item(s) is empty"}},
+      {"ReportSameFileTwice",
+       "report {fx}/results.json {fx}/results.json --no-map --out {dir}/rep",
+       2,
+       {"{fx}/results.json: given twice"}},
+      {"ReportStripLeavesTheFolder",
+       "report {dir}/p/prediction.json --no-map --out {dir}/rep",
+       2,
+       {"{dir}/p/prediction.json: strip `../../../../etc/passwd` is not inside the prediction file's folder"},
+       {{"p/prediction.json", prediction_json("../../../../etc/passwd")}}},
+      {"ReportStripNotAPng",
+       "report {dir}/p/prediction.json --no-map --out {dir}/rep",
+       2,
+       {"strip `fake.png` of {dir}/p/prediction.json is not a PNG file"},
+       {{"p/prediction.json", prediction_json("fake.png")}, {"p/fake.png", "not a picture\n"}}},
+      {"ReportPredictionScoreOutOfRange",
+       "report {dir}/p/prediction.json --no-map --out {dir}/rep",
+       2,
+       {"{dir}/p/prediction.json: scenes[0].metrics.", ".IoU@1s: out of range (IoU in [0, 1])"},
+       {{"p/prediction.json", prediction_json("", 5.0)}}},
       {"ReportNoScenarios",
        "report {dir}/r.json --no-map --out {dir}/rep",
        2,

@@ -57,11 +57,13 @@ TEST(Paper4, ExpertPassesEveryCheckAndRegressReportsAFailingOne) {
   const std::string strict = tmp("strict.yaml");
   std::ofstream(strict) << yaml;
   const std::string base = tmp("strict-baseline.json");
+  // Writing the baseline is no excuse: the failed check is reported, exit 1.
   ASSERT_EQ(run_bevsim("regress " + strict + " --policy expert --baseline " + base + " --update-baseline --out " +
                            tmp("strict-a"),
                        base + ".log"),
-            0)
+            1)
       << read_file(base + ".log");
+  EXPECT_THAT(read_file(base + ".log"), HasSubstr("FAILED check: red_to_green-1-003 seed=1003: start_delay_s@full"));
   const std::string log = tmp("strict.log");
   EXPECT_EQ(run_bevsim("regress " + strict + " --policy expert --baseline " + base + " --out " + tmp("strict-b"), log), 1)
       << read_file(log);

@@ -344,8 +344,9 @@ std::string prediction_fixture(const std::string& dir, const std::string& summar
   cv::imwrite(dir + "/strips/x-s1-t7.png", cv::Mat(30, 60, CV_8UC3, cv::Scalar(10, 200, 30)));
   std::ofstream(dir + "/prediction.json")
       << R"({"format": "bevsim-prediction-1", "suite": "paper4", "model": "m.pt", "actions": "logged",
-          "horizons_s": [0.5, 1.0], "methods": ["model", "copy_last", "cv"],
-          "scenes": [{"scenario": "x", "seed": 1, "t0_tick": 7, "strip": "strips/x-s1-t7.png"}],
+          "horizon_s": 1.0, "horizons_s": [0.5, 1.0], "methods": ["model", "copy_last", "cv"],
+          "scenes": [{"scenario": "x", "seed": 1, "t0_tick": 7, "strip": "strips/x-s1-t7.png",
+                      "metrics": {"model": {"IoU@1s": 0.4}, "copy_last": {"IoU@1s": 0.2}, "cv": {"IoU@1s": 0.8}}}],
           "summary": {"scenes": 1, "model": )"
       << summary_model << R"(, "copy_last": {"IoU@0.5s": 0.3, "IoU@1s": 0.2, "MSE@0.5s": 0.01, "MSE@1s": 0.02},
           "cv": {"IoU@0.5s": 0.9, "IoU@1s": 0.8}}})";
@@ -385,6 +386,17 @@ TEST(Report, PredictionFilesGetASectionWithTablePlotsAndStrips) {
   const std::string bad = prediction_fixture(tmp("pred-bad"), R"({"IoU@0.5s": "high"})");
   const std::string msg = error_of([&] { bevsim::tools::load_prediction_input(bad); });
   EXPECT_NE(msg.find(bad + ": summary.model.IoU@0.5s: expected a number"), std::string::npos) << msg;
+
+  // Results of eval-open name scenes `<scenario>:<ego>`: a report takes them.
+  const std::string eval = tmp("eval-open") + "/results.json";
+  fs::create_directories(fs::path(eval).parent_path());
+  std::string doc = bevsim::read_file(kCv);
+  for (std::size_t at = doc.find("\"name\": \"merge\""); at != std::string::npos; at = doc.find("\"name\": \"merge\"", at + 1))
+    doc.replace(at, std::string("\"name\": \"merge\"").size(), "\"name\": \"merge:ego\"");
+  std::ofstream(eval) << doc;
+  bool colon = false;
+  for (const auto& s : bevsim::tools::load_report_input(eval).scenarios) colon = colon || s.name == "merge:ego";
+  EXPECT_TRUE(colon) << doc;
 }
 
 }  // namespace

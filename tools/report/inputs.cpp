@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "agent/prediction.hpp"
 #include "sim/score/metrics.hpp"
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
@@ -156,30 +157,74 @@ PredictionInput load_prediction_input(const std::string& path) {
     return doc.at(key).get<std::string>();
   };
   in.label = text("suite") + " (" + text("model") + ", " + text("actions") + " actions)";
-  if (!doc.contains("horizons_s") || !doc.at("horizons_s").is_array()) bad("horizons_s", "expected a list");
+  if (!doc.contains("horizon_s") || !doc.at("horizon_s").is_number()) bad("horizon_s", "expected a number of seconds");
+  if (!doc.contains("horizons_s") || !doc.at("horizons_s").is_array() || doc.at("horizons_s").empty())
+    bad("horizons_s", "expected a non-empty list");
+  std::set<std::string> horizon_labels;
   for (const json& h : doc.at("horizons_s")) {
-    if (!h.is_number()) bad("horizons_s", "expected numbers");
+    if (!h.is_number() || !(h.get<double>() > 0.0)) bad("horizons_s", "expected positive numbers of seconds");
     in.horizons_s.push_back(h.get<double>());
+    horizon_labels.insert(agent::prediction_horizon_label(h.get<double>()));
   }
-  if (!doc.contains("methods") || !doc.at("methods").is_array()) bad("methods", "expected a list");
+  if (!doc.contains("methods") || !doc.at("methods").is_array() || doc.at("methods").empty())
+    bad("methods", "expected a non-empty list");
   for (const json& m : doc.at("methods")) {
-    if (!m.is_string()) bad("methods", "expected names");
+    if (!m.is_string() || m.get<std::string>().empty()) bad("methods", "expected names");
+    if (std::find(in.methods.begin(), in.methods.end(), m.get<std::string>()) != in.methods.end())
+      bad("methods", "`" + m.get<std::string>() + "` is listed twice");
     in.methods.push_back(m.get<std::string>());
   }
-  if (!doc.contains("summary") || !doc.at("summary").is_object()) bad("summary", "expected an object");
-  for (const std::string& m : in.methods) {
-    const json& keys = doc.at("summary").value(m, json::object());
-    if (!keys.is_object()) bad("summary." + m, "expected an object");
-    for (const auto& [key, value] : keys.items()) {
-      if (!value.is_number()) bad("summary." + m + "." + key, "expected a number");
-      in.summary[m][key] = value.get<double>();
+  // Every score: a known method, a known measure at a scored horizon, and a value in range
+  // (IoU in [0, 1], MSE >= 0).
+  auto check_scores = [&](const json& scores, const std::string& where, bool every_method) {
+    if (!scores.is_object()) bad(where, "expected an object of method -> scores");
+    for (const std::string& m : in.methods)
+      if (every_method && !scores.contains(m)) bad(where + "." + m, "missing");
+    for (const auto& [method, keys] : scores.items()) {
+      if (method == "scenes" && !every_method) continue;  // the summary's scene count
+      if (std::find(in.methods.begin(), in.methods.end(), method) == in.methods.end())
+        bad(where + "." + method, "not one of the file's methods");
+      if (!keys.is_object()) bad(where + "." + method, "expected an object");
+      for (const auto& [key, value] : keys.items()) {
+        const std::string field = where + "." + method + "." + key;
+        const std::size_t at = key.find('@');
+        const std::string measure = key.substr(0, at);
+        if (at == std::string::npos || (measure != "IoU" && measure != "MSE" && measure != "SignalIoU") ||
+            !horizon_labels.count(key.substr(at + 1)))
+          bad(field, "not a score of this file (IoU, MSE or SignalIoU at one of horizons_s)");
+        if (!value.is_number()) bad(field, "expected a number");
+        const double v = value.get<double>();
+        if (!(v >= 0.0) || (measure != "MSE" && v > 1.0))
+          bad(field, "out of range (" + std::string(measure == "MSE" ? "MSE >= 0" : "IoU in [0, 1]") + ")");
+      }
     }
-  }
+  };
+  if (!doc.contains("summary") || !doc.at("summary").is_object()) bad("summary", "expected an object");
+  const json& summary = doc.at("summary");
+  if (!summary.contains("scenes") || !summary.at("scenes").is_number_unsigned())
+    bad("summary.scenes", "expected a count");
+  check_scores(summary, "summary", false);
+  for (const std::string& m : in.methods)
+    if (summary.contains(m))
+      for (const auto& [key, value] : summary.at(m).items()) in.summary[m][key] = value.get<double>();
   if (!doc.contains("scenes") || !doc.at("scenes").is_array()) bad("scenes", "expected a list");
   in.scenes = doc.at("scenes").size();
-  for (const json& scene : doc.at("scenes"))
-    if (scene.is_object() && scene.contains("strip") && scene.at("strip").is_string())
+  if (in.scenes == 0) bad("scenes", "the file has none, so there is nothing to report");
+  if (summary.at("scenes").get<std::size_t>() != in.scenes)
+    bad("summary.scenes", "says " + summary.at("scenes").dump() + ", the file has " + std::to_string(in.scenes));
+  for (std::size_t i = 0; i < in.scenes; ++i) {
+    const json& scene = doc.at("scenes")[i];
+    const std::string where = "scenes[" + std::to_string(i) + "]";
+    if (!scene.is_object()) bad(where, "expected an object");
+    if (!scene.contains("scenario") || !scene.at("scenario").is_string()) bad(where + ".scenario", "expected a string");
+    if (!scene.contains("seed") || !scene.at("seed").is_number_unsigned()) bad(where + ".seed", "expected an integer >= 0");
+    if (!scene.contains("metrics")) bad(where + ".metrics", "missing");
+    check_scores(scene.at("metrics"), where + ".metrics", true);
+    if (scene.contains("strip") && !scene.at("strip").is_null()) {
+      if (!scene.at("strip").is_string()) bad(where + ".strip", "expected a file name");
       in.strips.push_back(scene.at("strip").get<std::string>());
+    }
+  }
   return in;
 }
 

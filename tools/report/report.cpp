@@ -79,15 +79,26 @@ PredictionSection prediction_section(PredictionInput in, std::size_t index, std:
                                                      in.horizons_s, series, y_max),
                                         file)});
   }
-  const fs::path folder = fs::path(in.path).parent_path();
+  // A strip is a PNG inside the prediction file's folder: the report copies and embeds it, so a
+  // name that leaves the folder (../../etc/passwd, /etc/hostname) or a file that is not a PNG
+  // would put any file into the report.
+  const std::string folder = fs::path(in.path).parent_path().string();
   for (std::size_t i = 0; i < in.strips.size() && i < kReportStrips; ++i) {
-    const std::string from = (folder / in.strips[i]).string();
+    std::string from;
+    try {
+      from = path_inside(folder.empty() ? "." : folder, in.strips[i]);
+    } catch (const Error&) {
+      throw Error(in.path + ": strip `" + in.strips[i] + "` is not inside the prediction file's folder");
+    }
     std::error_code ec;
     if (!fs::is_regular_file(from, ec)) {
       notes.push_back(in.path + ": strip " + in.strips[i] + " not found");
       continue;
     }
-    section.strips.push_back({"plots/" + tag + "-" + fs::path(in.strips[i]).filename().string(), read_file(from),
+    std::string png = read_file(from);
+    if (png.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0)
+      throw Error(from + ": strip `" + in.strips[i] + "` of " + in.path + " is not a PNG file");
+    section.strips.push_back({"plots/" + tag + "-" + fs::path(in.strips[i]).filename().string(), std::move(png),
                               fs::path(in.strips[i]).stem().string()});
   }
   section.input = std::move(in);
@@ -98,6 +109,12 @@ PredictionSection prediction_section(PredictionInput in, std::size_t index, std:
 
 ReportSummary write_report(const std::vector<std::string>& paths, const ReportOptions& options) {
   if (paths.empty()) throw Error("report: no results files given");
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      std::error_code ec;
+      if (paths[i] == paths[j] || fs::equivalent(paths[i], paths[j], ec))
+        throw Error(paths[i] + ": given twice; the report would show the same run as two");
+    }
   std::vector<std::string> results_paths, prediction_paths;
   for (const std::string& path : paths) (is_prediction_file(path) ? prediction_paths : results_paths).push_back(path);
   if (options.out_dir.empty()) throw Error("--out: the output folder is empty");
