@@ -122,14 +122,9 @@ int regress_command(const RegressArgs& args) {
     write_file_atomic(args.baseline, dump_json(current));
     std::printf("regress: wrote baseline %s\n", args.baseline.c_str());
     // A failed check is a finding whatever the baseline: say so, and exit 1.
-    int failed_checks = 0;
-    for (const ScenarioResult& r : results)
-      for (const CheckResult& c : r.checks)
-        if (!c.passed) {
-          std::printf("regress: FAILED check: %s seed=%d: %s\n", r.name.c_str(), r.seed, describe_check(c).c_str());
-          ++failed_checks;
-        }
-    return failed_checks > 0 ? 1 : 0;
+    const std::vector<std::string> failed_checks_of_run = failed_checks(results);
+    for (const std::string& f : failed_checks_of_run) std::printf("regress: FAILED check: %s\n", f.c_str());
+    return failed_checks_of_run.empty() ? 0 : 1;
   }
   CompareOptions compare;
   compare.allow_new = args.allow_new;

@@ -60,10 +60,7 @@ int run_command(const RunArgs& args) {
   const std::vector<ScenarioResult> results = run_suite(suite.items, args.policy, args.device, options, workers);
   const int failed = write_run_outputs(args.out, suite, policy_name, results, "run", args.policy, wall_start);
   // The scenarios' checks are reported here; `regress` gates on them.
-  for (const ScenarioResult& r : results)
-    for (const CheckResult& c : r.checks)
-      if (!c.passed)
-        std::fprintf(stderr, "run: check failed: %s seed %d: %s\n", r.name.c_str(), r.seed, describe_check(c).c_str());
+  for (const std::string& f : failed_checks(results)) std::fprintf(stderr, "run: check failed: %s\n", f.c_str());
   return failed > 0 ? 2 : 0;
 }
 

@@ -123,6 +123,14 @@ std::string describe_check(const CheckResult& c) {
   return c.metric + " = " + value + " (" + bounds + ")";
 }
 
+std::vector<std::string> failed_checks(const std::vector<ScenarioResult>& results) {
+  std::vector<std::string> out;
+  for (const ScenarioResult& r : results)
+    for (const CheckResult& check : r.checks)
+      if (!check.passed) out.push_back(scenario_key(r) + ": " + describe_check(check));
+  return out;
+}
+
 int Comparison::exit_code() const {
   if (!failed_scenarios.empty()) return 2;
   const bool findings = !regressions.empty() || !failed_checks.empty() || !missing_scenarios.empty() ||
@@ -172,8 +180,6 @@ Comparison compare_results(const nlohmann::json& baseline_json, const nlohmann::
       c.failed_scenarios.push_back(key + ": " + s->error);
       continue;
     }
-    for (const CheckResult& check : s->checks)
-      if (!check.passed) c.failed_checks.push_back(key + ": " + describe_check(check));
     const auto it = base.find(key);
     if (it == base.end()) {
       c.new_scenarios.push_back(key);
@@ -207,6 +213,7 @@ Comparison compare_results(const nlohmann::json& baseline_json, const nlohmann::
   }
   for (const auto& [key, s] : base)
     if (!now.count(key)) c.missing_scenarios.push_back(key);
+  c.failed_checks = failed_checks(current.scenarios);
   for (std::size_t i = 0; i < tolerances.rules.size(); ++i)
     if (!rules_used.count(i)) c.unused_rules.push_back(tolerances.rules[i].first);
   return c;

@@ -80,6 +80,8 @@ Comparison compare_results(const nlohmann::json& baseline, const nlohmann::json&
 
 // "<metric> = <value> (min a, max b)" of a check, for tables and messages.
 std::string describe_check(const CheckResult& c);
+// "<name> seed=<seed>: <describe_check>" for each failed check of `results`, in order.
+std::vector<std::string> failed_checks(const std::vector<ScenarioResult>& results);
 
 // The printed table of a comparison.
 std::string format_comparison(const Comparison& c);
