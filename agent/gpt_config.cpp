@@ -3,10 +3,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <type_traits>
 
 #include "agent/gpt.hpp"
 #include "sim/world/error.hpp"
@@ -201,6 +204,16 @@ std::vector<int> yaml_int_list(const YAML::Node& n) {
 
 template <typename T>
 T json_get(const nlohmann::json& j) {
+  // An integer field takes only a JSON integer that fits: nlohmann would squeeze 10^12 (or 2.5)
+  // into an int, and the range check would then name the wrong reason.
+  if constexpr (std::is_same_v<T, int>) {
+    if (!j.is_number_integer()) throw std::invalid_argument("expected an integer, got " + j.dump());
+    const bool fits = j.is_number_unsigned()
+                          ? j.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                          : j.get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                                j.get<std::int64_t>() <= std::numeric_limits<int>::max();
+    if (!fits) throw std::invalid_argument("out of range for an integer: " + j.dump());
+  }
   try {
     return j.get<T>();
   } catch (const nlohmann::json::exception&) {

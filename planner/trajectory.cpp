@@ -96,11 +96,11 @@ double Trajectory::held_theta(double t, double floor_t, double floor_theta) cons
   double stopped = t;
   for (double probe = t - kHoldScanStep;; probe -= kHoldScanStep) {
     probe = std::max(probe, floor_t);
-    if (speed_at(*this, probe) >= kStandstillSpeed) {
+    if (speed_at(*this, probe) >= kHeadingSpeed) {
       double moving = probe;
       for (int iter = 0; iter < 40; ++iter) {
         const double mid = 0.5 * (moving + stopped);
-        if (speed_at(*this, mid) >= kStandstillSpeed) {
+        if (speed_at(*this, mid) >= kHeadingSpeed) {
           moving = mid;
         } else {
           stopped = mid;
@@ -128,9 +128,15 @@ FlatState Trajectory::state_at(double t, double floor_t, double floor_theta) con
   const Eigen::Vector2d v = piece.velocity(s);
   state.x = p.x();
   state.y = p.y();
-  const double held =
-      v.norm() >= kStandstillSpeed ? 0.0 : held_theta(state.t, floor_t, floor_theta);
-  flat_state(v, piece.acceleration(s), piece.jerk(s), wheelbase_m_, held, &state);
+  const double speed = v.norm();
+  const double held = speed >= kHeadingSpeed ? 0.0 : held_theta(state.t, floor_t, floor_theta);
+  const bool creeps_back =
+      speed >= kStandstillSpeed && speed < kHeadingSpeed &&
+      v.x() * std::cos(held) + v.y() * std::sin(held) < 0.0;
+  // Backwards below kHeadingSpeed: the state of a standstill at that speed (held heading).
+  flat_state(creeps_back ? Eigen::Vector2d::Zero() : v, piece.acceleration(s), piece.jerk(s),
+             wheelbase_m_, held, &state);
+  if (creeps_back) state.v = speed;
   return state;
 }
 

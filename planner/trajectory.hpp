@@ -21,6 +21,12 @@ inline constexpr double kFalling[6][6] = {
 // Below this speed (m/s) the heading is undefined: it is held at its last defined value, the
 // steering angle is 0 and the acceleration is taken along the held heading.
 inline constexpr double kStandstillSpeed = 1e-3;
+// Below this speed (m/s), motion against the held heading is a creep backwards, not a turn
+// round: a quintic that comes to rest on a waypoint overshoots it when SUMO's last step
+// stops harder than the limits allow (0.5 m/s to 0 within 6 mm), and rolls back by up to a
+// centimetre at ~0.13 m/s; the heading must not flip there (the next plan starts from it). The heading is held through such a creep, and the held heading is that of the last
+// motion at kHeadingSpeed or faster.
+inline constexpr double kHeadingSpeed = 0.25;
 
 // One quintic piece of both coordinates on local time s in [0, duration]:
 // p(s) = sum_k coeffs.col(k) * s^k (ascending powers; row 0 is x, row 1 is y).
@@ -80,9 +86,10 @@ class Trajectory {
   Eigen::Vector2d derivative(int order, double t) const;
   Eigen::Vector2d position(double t) const { return derivative(0, t); }
 
-  // The full bicycle state at time t, clamped to [0, duration()]. Near standstill theta is
-  // the heading at the latest earlier time the speed was at least kStandstillSpeed (found by
-  // a backward scan and bisection), or initial_theta() if there is none.
+  // The full bicycle state at time t, clamped to [0, duration()]. Near standstill, and while
+  // creeping backwards below kHeadingSpeed, theta is the heading at the latest earlier time
+  // the speed was at least kHeadingSpeed (found by a backward scan and bisection), or
+  // initial_theta() if there is none.
   FlatState evaluate(double t) const;
 
   // States at t = 0, dt, 2 dt, ... up to duration(); the last sample is at duration() exactly
@@ -95,7 +102,7 @@ class Trajectory {
  private:
   // Piece index and local time for a global time (clamped).
   int locate(double t, double* s) const;
-  // Heading to hold at time t where the speed is below kStandstillSpeed, given the heading
+  // Heading to hold at time t where the speed is below kHeadingSpeed, given the heading
   // floor_theta at an earlier time floor_t.
   double held_theta(double t, double floor_t, double floor_theta) const;
   FlatState state_at(double t, double floor_t, double floor_theta) const;

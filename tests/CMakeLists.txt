@@ -84,6 +84,13 @@ set_tests_properties(tools.osm_set PROPERTIES FIXTURES_SETUP osm_set ENVIRONMENT
 bevsim_test(tools/osm_cli_test LIBS bevsim_tools FIXTURE osm_set)
 target_compile_definitions(test_tools_osm_cli_test PRIVATE BEVSIM_OSM_SET="${osm_set}")
 
+# Lane changes take time in every recording: a generated family, made once by this fixture.
+set(family_set ${CMAKE_BINARY_DIR}/test-tmp/family-set)
+add_test(NAME tools.family_set COMMAND bash ${PROJECT_SOURCE_DIR}/tools/make-scenarios.sh family ${family_set} 13 4)
+set_tests_properties(tools.family_set PROPERTIES FIXTURES_SETUP family_set ENVIRONMENT SUMO_HOME=/usr/share/sumo)
+bevsim_test(tools/lane_change_cli_test LIBS bevsim_tools FIXTURE family_set)
+target_compile_definitions(test_tools_lane_change_cli_test PRIVATE BEVSIM_FAMILY_SET="${family_set}")
+
 # The component rules of docs/DESIGN.md: the tree passes them, and a planted violation fails.
 add_test(NAME layout.component_rules
          COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-components.sh ${PROJECT_SOURCE_DIR})

@@ -55,11 +55,19 @@ int record_command(const RecordArgs& args) {
   if (const int n = remove_stale_parts(args.out))
     std::printf("record: removed %d part log(s) left next to %s by a killed record\n", n, args.out.c_str());
   LogWriter writer = LogWriter::open(args.out);  // a file that is not a log fails here
-  const auto recorded = recorded_pairs(args.out);
+  const auto recorded = recorded_runs(args.out);
   std::vector<SuiteItem> todo;
   std::vector<std::string> present;
   for (const SuiteItem& item : suite.items) {
-    if (recorded.count({item.scenario.name, item.seed})) {
+    const auto run = recorded.find({item.scenario.name, item.seed});
+    if (run != recorded.end()) {
+      // A run recorded on another version of the network is not this run: resuming would mix
+      // two maps under one scenario name.
+      const std::string hash = file_hash(item.scenario.network);
+      if (run->second != hash)
+        throw Error("--out: " + args.out + " holds " + item.scenario.name + " seed " + std::to_string(item.seed) +
+                    " recorded on a network with content hash " + run->second + ", but " + item.scenario.network +
+                    " now hashes " + hash + "; record the changed scenario into another --out");
       present.push_back(item.scenario.name + " seed " + std::to_string(item.seed));
     } else {
       todo.push_back(item);

@@ -74,7 +74,13 @@ int regress_command(const RegressArgs& args) {
   const ToleranceTable tolerances = args.tolerance.empty() ? ToleranceTable{} : load_tolerances(args.tolerance);
   check_policy_options(args.policy, 1);
   const std::string policy_name = make_policy(args.policy, args.device)->name();
-  // Everything that can be refused is refused before the suite runs.
+  // Everything that can be refused is refused before the suite runs; no output may be an input.
+  check_distinct_files({{"--baseline", args.baseline},
+                        {"--junit", args.junit},
+                        {"--out's results.json", args.out + "/results.json"},
+                        {"--out's run.json", args.out + "/run.json"},
+                        {"the suite", args.suite},
+                        {"--tolerance", args.tolerance}});
   nlohmann::json baseline;
   if (args.update_baseline) {
     prepare_output_file(args.baseline, "--baseline");
@@ -91,6 +97,9 @@ int regress_command(const RegressArgs& args) {
   RunOptions options;
   options.keep_paths = true;
   options.background = background_override(args.background);
+  if (!args.update_baseline)  // a baseline run with other settings cannot gate this run
+    check_same_settings(run_settings(options), "this run", results_from_json(baseline, args.baseline).settings,
+                        args.baseline);
   WorkerOptions workers;
   workers.jobs = args.jobs;
   workers.timeout_s = args.timeout_s;
@@ -112,7 +121,8 @@ int regress_command(const RegressArgs& args) {
     suite.items = all_items;
     std::printf("regress: merged the results of %d MPI ranks\n", mpi.size);
   }
-  const int failed = write_run_outputs(args.out, suite, policy_name, results, "regress", args.policy, wall_start);
+  const int failed = write_run_outputs(args.out, suite, policy_name, results, options, "regress", args.policy,
+                                       wall_start);
   const nlohmann::json current = read_json_file(args.out + "/results.json", "results file");
   if (args.update_baseline) {
     if (failed > 0) {

@@ -30,6 +30,9 @@ struct RunArgs {
 
 int run_command(const RunArgs& args) {
   const auto wall_start = std::chrono::steady_clock::now();
+  check_distinct_files({{"the input", args.input},
+                        {"--out's results.json", args.out + "/results.json"},
+                        {"--out's run.json", args.out + "/run.json"}});
   Suite suite = load_suite(args.input);
   check_suite_checks(suite);
   check_policy_options(args.policy, args.decide_every);
@@ -58,7 +61,7 @@ int run_command(const RunArgs& args) {
   workers.timeout_s = args.timeout_s;
   workers.in_process = args.gui;
   const std::vector<ScenarioResult> results = run_suite(suite.items, args.policy, args.device, options, workers);
-  const int failed = write_run_outputs(args.out, suite, policy_name, results, "run", args.policy, wall_start);
+  const int failed = write_run_outputs(args.out, suite, policy_name, results, options, "run", args.policy, wall_start);
   // The scenarios' checks are reported here; `regress` gates on them.
   for (const std::string& f : failed_checks(results)) std::fprintf(stderr, "run: check failed: %s\n", f.c_str());
   return failed > 0 ? 2 : 0;

@@ -1,4 +1,5 @@
 // bevsim train: pre-train the GPT agent on driving logs with the paper's loss.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -94,7 +95,18 @@ void truncate_curves(const std::string& csv_path, std::int64_t step) {
 int train_command(const TrainArgs& args) {
   // SIGINT/SIGTERM from here on stop at the next step boundary, with a checkpoint.
   const StopSignals stop;
-  // The outputs are checked before any work: a read-only folder fails now, not at the first save.
+  // The outputs are checked before any work: a read-only folder fails now, not at the first save,
+  // and no output may be an input or another output.
+  std::vector<NamedPath> files = {
+      {"--out", args.out},
+      {"--export", args.export_path},
+      {"the curves file", std::filesystem::path(args.out).replace_extension(".train.csv").string()},
+      {"--config", args.config}};
+  std::vector<std::string> logs_once;  // a log given twice is refused below, with its own message
+  for (const std::string& log : split_commas(args.data))
+    if (std::find(logs_once.begin(), logs_once.end(), log) == logs_once.end()) logs_once.push_back(log);
+  for (const std::string& log : logs_once) files.push_back({"--data", log});
+  check_distinct_files(files);
   prepare_output_file(args.out, "--out");
   if (!args.export_path.empty()) prepare_output_file(args.export_path, "--export");
   const std::string csv_path = std::filesystem::path(args.out).replace_extension(".train.csv").string();

@@ -70,12 +70,33 @@ nlohmann::json provenance() {
           {"host", host}, {"started_at", stamp}, {"sumo_version", sumo}};
 }
 
+nlohmann::json run_settings(const RunOptions& options) {
+  return {{"duration_s", options.duration_s},
+          {"decide_every", options.decide_every},
+          {"background", options.background ? to_string(*options.background) : "scenario"}};
+}
+
+void check_same_settings(const nlohmann::json& settings, const std::string& file,
+                         const nlohmann::json& expected, const std::string& expected_file) {
+  if (settings.is_null() || expected.is_null()) return;
+  for (const auto& [key, value] : expected.items()) {
+    const nlohmann::json got = settings.contains(key) ? settings.at(key) : nlohmann::json();
+    if (got != value)
+      throw Error(file + ": settings." + key + ": " + got.dump() + " differs from " + value.dump() + " of " +
+                  expected_file + " (runs with other settings do not compare)");
+  }
+  for (const auto& [key, value] : settings.items())
+    if (!expected.contains(key))
+      throw Error(file + ": settings." + key + ": " + value.dump() + " is not set in " + expected_file);
+}
+
 nlohmann::json results_document(const std::string& suite, const std::string& policy,
-                                const std::vector<ScenarioResult>& results) {
+                                const std::vector<ScenarioResult>& results, const nlohmann::json& settings) {
   nlohmann::json doc;
   doc["format"] = "bevsim-results-1";
   doc["suite"] = suite;
   doc["policy"] = policy;
+  if (!settings.is_null()) doc["settings"] = settings;
   nlohmann::json scenarios = nlohmann::json::array();
   int failed = 0;
   for (const ScenarioResult& r : results) {
@@ -102,8 +123,9 @@ nlohmann::json results_document(const std::string& suite, const std::string& pol
 }
 
 int write_run_outputs(const std::string& dir, const Suite& suite, const std::string& policy_name,
-                      const std::vector<ScenarioResult>& results, const std::string& command,
-                      const std::string& policy_spec, std::chrono::steady_clock::time_point wall_start) {
+                      const std::vector<ScenarioResult>& results, const RunOptions& options,
+                      const std::string& command, const std::string& policy_spec,
+                      std::chrono::steady_clock::time_point wall_start) {
   int failed = 0;
   std::map<std::string, std::string> file_of;
   for (const SuiteItem& item : suite.items) file_of[item.scenario.name] = item.scenario.file;
@@ -117,7 +139,8 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const std::str
     write_file_atomic(path_inside(dir, trajectory_file(r.name, r.seed)), trace.dump() + "\n");
   }
   const std::string results_path = dir + "/results.json";
-  write_file_atomic(results_path, dump_json(results_document(suite.name, policy_name, results)));
+  write_file_atomic(results_path,
+                    dump_json(results_document(suite.name, policy_name, results, run_settings(options))));
   nlohmann::json run = provenance();
   run["command"] = command;
   run["input"] = suite.file;

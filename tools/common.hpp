@@ -24,16 +24,31 @@ const char* policy_help();
 // Provenance for run.json and reports: bevsim version, git commit, host, start time.
 nlohmann::json provenance();
 
-// results.json: {"suite", "policy", "scenarios": [...], "summary": {...}}, deterministic.
+// results.json: {"suite", "policy", "settings", "scenarios": [...], "summary": {...}},
+// deterministic; `settings` is left out when null.
 nlohmann::json results_document(const std::string& suite, const std::string& policy,
-                                const std::vector<ScenarioResult>& results);
+                                const std::vector<ScenarioResult>& results,
+                                const nlohmann::json& settings = nullptr);
+
+// The settings of a run that change its results without changing the suite, as results.json
+// records them: {"duration_s": 0 (each scenario's own) or the override, "decide_every",
+// "background": "scenario" (each scenario's own) or the override}. `merge` refuses shards whose
+// settings differ, and `regress` a baseline made with other settings.
+nlohmann::json run_settings(const RunOptions& options);
+
+// Throws bevsim::Error "<file>: settings.<key>: why" when `settings` (of the document `file`)
+// differ from `expected` (of `expected_file`); nothing when either is null (a document written
+// before settings were recorded).
+void check_same_settings(const nlohmann::json& settings, const std::string& file,
+                         const nlohmann::json& expected, const std::string& expected_file);
 
 // Writes DIR/results.json (deterministic), DIR/run.json (what varies: wall times, host,
 // versions) and DIR/trajectories/<name>-s<seed>.json (executed and reference ego paths and
 // events, for reports). Returns the number of failed scenarios.
 int write_run_outputs(const std::string& dir, const Suite& suite, const std::string& policy_name,
-                      const std::vector<ScenarioResult>& results, const std::string& command,
-                      const std::string& policy_spec, std::chrono::steady_clock::time_point wall_start);
+                      const std::vector<ScenarioResult>& results, const RunOptions& options,
+                      const std::string& command, const std::string& policy_spec,
+                      std::chrono::steady_clock::time_point wall_start);
 
 // Refuses, before anything runs, a scenario whose `checks:` name a metric key that a closed-loop
 // result does not have (bevsim::Error "file:line: checks.<key>: why").

@@ -58,12 +58,13 @@ RecordStats record_item(LogWriter& writer, const SuiteItem& item, const RecordOp
   return stats;
 }
 
-std::set<std::pair<std::string, std::int64_t>> recorded_pairs(const std::string& path) {
-  std::set<std::pair<std::string, std::int64_t>> pairs;
+std::map<std::pair<std::string, std::int64_t>, std::string> recorded_runs(const std::string& path) {
+  std::map<std::pair<std::string, std::int64_t>, std::string> runs;
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return pairs;
-  for (const SceneMeta& scene : LogReader::open(path).scenes()) pairs.emplace(scene.scenario, scene.seed);
-  return pairs;
+  if (!std::filesystem::exists(path, ec)) return runs;
+  for (const SceneMeta& scene : LogReader::open(path).scenes())
+    runs.emplace(std::make_pair(scene.scenario, scene.seed), scene.network_hash);
+  return runs;
 }
 
 std::string part_folder(const std::string& out) { return out + ".part-" + scratch_tag(); }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -27,10 +28,11 @@ struct RecordStats {
 // committed whole or not at all, with one scene per ego.
 RecordStats record_item(LogWriter& writer, const SuiteItem& item, const RecordOptions& options);
 
-// The (scenario, seed) pairs of the runs in the log at `path` that hold at least one scene; empty
-// when the file does not exist. (A run without scenes is invisible to LogReader, so a re-run
-// records it again: it adds frames but no training sample.)
-std::set<std::pair<std::string, std::int64_t>> recorded_pairs(const std::string& path);
+// The (scenario, seed) pairs of the runs in the log at `path` that hold at least one scene, each
+// with the content hash of the network it was recorded on; empty when the file does not exist.
+// (A run without scenes is invisible to LogReader, so a re-run records it again: it adds frames
+// but no training sample.)
+std::map<std::pair<std::string, std::int64_t>, std::string> recorded_runs(const std::string& path);
 
 // The scratch folder of this process's part logs: `<out>.part-<host>-<pid>`.
 std::string part_folder(const std::string& out);

@@ -310,13 +310,20 @@ nlohmann::json merge_results(const std::vector<std::pair<std::string, nlohmann::
   std::map<std::pair<std::string, int>, std::pair<ScenarioResult, std::string>> scenarios;
   const std::string& first = documents.front().first;
   std::string suite, policy;
+  nlohmann::json settings;
   for (std::size_t d = 0; d < documents.size(); ++d) {
     const auto& [file, json] = documents[d];
     const ResultsDocument doc = results_from_json(json, file);
     if (d == 0) {
       suite = doc.suite;
       policy = doc.policy;
+      settings = doc.settings;
     }
+    if (doc.settings.is_null() != settings.is_null())
+      throw Error(file + ": settings: " + (doc.settings.is_null() ? "missing, but " + first + " records them"
+                                                                  : "recorded, but missing in " + first) +
+                  "; shards must come from one bevsim version's runs");
+    check_same_settings(doc.settings, file, settings, first);
     if (doc.suite != suite)
       throw Error(file + ": suite: `" + doc.suite + "` differs from `" + suite + "` of " + first);
     if (doc.policy != policy)
@@ -332,7 +339,7 @@ nlohmann::json merge_results(const std::vector<std::pair<std::string, nlohmann::
   }
   std::vector<ScenarioResult> results;
   for (const auto& [key, entry] : scenarios) results.push_back(entry.first);
-  return results_document(suite, policy, results);
+  return results_document(suite, policy, results, settings);
 }
 
 }  // namespace bevsim::tools

@@ -136,6 +136,24 @@ void prepare_output_file(const std::string& path, const std::string& what) {
   probe_writable(folder, what + ": " + path);
 }
 
+void check_distinct_files(const std::vector<NamedPath>& paths) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> resolved;
+  for (const NamedPath& p : paths) {
+    std::error_code ec;
+    fs::path r = p.path.empty() ? fs::path() : fs::weakly_canonical(fs::absolute(p.path, ec), ec);
+    if (ec) r = fs::absolute(p.path).lexically_normal();
+    resolved.push_back(r);
+  }
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (paths[i].path.empty() || paths[j].path.empty() || resolved[i] != resolved[j]) continue;
+      throw Error(paths[i].what + ": " + paths[i].path + " is also " + paths[j].what + " (" + paths[j].path +
+                  "); writing it would destroy the other, so give another file");
+    }
+  }
+}
+
 std::string fnv1a_hex(const std::string& bytes) {
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : bytes) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace bevsim {
 
@@ -33,6 +34,17 @@ void prepare_output_dir(const std::string& dir, const std::string& what);
 
 // The same for an output file: `path` must not be a folder, and its folder must be writable.
 void prepare_output_file(const std::string& path, const std::string& what);
+
+// A file a command reads or writes, named by the flag that gave it ("--out", "--data",
+// "the baseline", "<out>/results.json").
+struct NamedPath {
+  std::string what;
+  std::string path;
+};
+// Throws bevsim::Error "<what>: <path> is also <other what> (<other path>); ..." when two of
+// `paths` name the same file (compared after resolving `.`, `..` and symlinks, so that an output
+// never overwrites an input, or another output of the same command). Empty paths are skipped.
+void check_distinct_files(const std::vector<NamedPath>& paths);
 
 // FNV-1a 64-bit hash of bytes, as 16 lowercase hex digits. Used for content hashes of networks
 // and determinism checks (not for security).

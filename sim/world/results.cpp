@@ -217,6 +217,11 @@ ResultsDocument results_from_json(const nlohmann::json& doc, const std::string& 
     throw Error(where + ": format: \"" + out.format + "\" is not \"" + kResultsFormat + "\"");
   if (!doc.contains("scenarios") || !doc.at("scenarios").is_array())
     throw Error(where + ": scenarios: missing or not a list; not a bevsim results document");
+  if (doc.contains("settings")) {
+    if (!doc.at("settings").is_object())
+      throw Error(where + ": settings: expected an object, got " + type_of(doc.at("settings")));
+    out.settings = doc.at("settings");
+  }
   if (doc.contains("summary") && !doc.at("summary").is_object())
     throw Error(where + ": summary: expected an object, got " + type_of(doc.at("summary")));
   const json& scenarios = doc.at("scenarios");

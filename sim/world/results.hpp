@@ -64,6 +64,9 @@ std::vector<RunEvent> events_from_json(const nlohmann::json& events);
 struct ResultsDocument {
   std::string format;  // "" when the document has none
   std::string suite, policy;
+  // The run's settings that change results without changing the suite (`settings`: duration_s,
+  // decide_every, background); null in documents written before they were recorded.
+  nlohmann::json settings;
   std::vector<ScenarioResult> scenarios;  // in file order
 };
 // Reads a results document. Throws bevsim::Error "<where>: <field>: why" naming the entry

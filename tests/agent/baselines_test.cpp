@@ -198,6 +198,89 @@ TEST(TrackPolicy, AnEgoThatFellBehindDepartsAlongThePathFromWhereItIs) {
   EXPECT_LT((world_from_body(ego, d.waypoints_ego[39]) - ref[30].ego.pose.position()).norm(), 2.0);
 }
 
+// SUMO's continuous lane change goes on while the car stands: this reference drives along +x,
+// stands at (100, 0) from tick 20, slides 3.2 m to the left while standing (ticks 31..40,
+// SUMO speed 0), stands again, and drives on from tick 51 in the new lane.
+std::vector<Frame> sliding_reference() {
+  std::vector<Frame> frames(140);
+  double x = 100.0, v = 0.0;
+  for (int k = 0; k < 140; ++k) {
+    Frame& f = frames[static_cast<std::size_t>(k)];
+    f.t = k * kDecisionDt;
+    f.ego.id = "ego";
+    double y = 0.0;
+    if (k < 20) {
+      v = 5.0;
+      x = 100.0 - 5.0 * kDecisionDt * (20 - k);
+    } else if (k <= 50) {
+      v = 0.0;
+      x = 100.0;
+      y = 0.32 * std::clamp(k - 30, 0, 10);
+    } else {
+      v = std::min(5.0, v + 0.2);
+      x += v * kDecisionDt;
+      y = 3.2;
+    }
+    if (k > 40) y = 3.2;
+    f.ego.pose = {x, y, 0.0};
+    f.ego.speed = v;
+  }
+  return frames;
+}
+
+TEST(TrackPolicy, AReferenceThatSlidesWhileStandingIsFollowedByDriving) {
+  const std::vector<Frame> ref = sliding_reference();
+  // Standing where the reference stands, on its timetable, with the slide 6 ticks ahead.
+  {
+    TrackPolicy track;
+    const Pose ego{100.0, 0.0, 0.0};
+    LoopState loop = loop_with_ego(ego, 0.0);
+    const Decision d = track.decide_on_reference(loop.input(25), ref);
+    ASSERT_TRUE(d.valid) << d.error;
+    // While the reference stands or slides (ticks 26..50) the ego stands: it does not slide.
+    for (int i = 0; i < 25; ++i) EXPECT_LT(d.waypoints_ego[i].norm(), 1e-9) << "waypoint " << i;
+    // Then it drives off along its heading, towards the new lane but not onto it yet.
+    Vec2 before = d.waypoints_ego[24];
+    for (int i = 25; i < kDecisionSteps; ++i) {
+      const Vec2 step = d.waypoints_ego[i] - before;
+      EXPECT_GT(step.x(), 0.0) << "waypoint " << i;
+      EXPECT_LE(std::abs(step.y()), 0.2 * step.x() + 1e-9) << "waypoint " << i;
+      before = d.waypoints_ego[i];
+    }
+    EXPECT_GT(d.waypoints_ego[39].x(), 0.1);
+    EXPECT_LT(d.waypoints_ego[39].y(), 3.2);
+  }
+  // Still standing in the old lane when the reference drives off from the new one (3.2 m to
+  // the left): the reference tick matched is the last one level with the ego, and the ego
+  // joins the new lane by driving forwards.
+  {
+    TrackPolicy track;
+    const Pose ego{100.0, 0.0, 0.0};
+    LoopState loop = loop_with_ego(ego, 0.0);
+    const Decision d = track.decide_on_reference(loop.input(50), ref);
+    ASSERT_TRUE(d.valid) << d.error;
+    EXPECT_EQ(track.matched_tick(), 50u);
+    Vec2 before(0.0, 0.0);
+    double along = 0.0;
+    for (int i = 0; i < kDecisionSteps; ++i) {
+      const Vec2 step = d.waypoints_ego[i] - before;
+      along += step.norm();
+      EXPECT_GT(step.x(), 0.0) << "waypoint " << i;
+      if (i < 5) {
+        EXPECT_LE(std::abs(d.waypoints_ego[i].y()), 0.1 * d.waypoints_ego[i].x()) << i;
+      }
+      before = d.waypoints_ego[i];
+    }
+    // From rest at 1.5 m/s^2 up to the reference's speed (5 m/s from tick 33 on): 11.9 m
+    // along the join, most of the way across.
+    double expected = 0.0;
+    for (int i = 1; i <= kDecisionSteps; ++i) expected += std::min(0.15 * i, 5.0) * kDecisionDt;
+    EXPECT_NEAR(along, expected, 0.05);
+    EXPECT_GT(d.waypoints_ego[39].y(), 2.0);
+    EXPECT_LE(d.waypoints_ego[39].y(), 3.2 + 1e-9);
+  }
+}
+
 TEST(TrackPolicy, WithoutAReferenceOrAFrameItIsInvalid) {
   const std::vector<Frame> ref = reference_log();
   TrackPolicy track;

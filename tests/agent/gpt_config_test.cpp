@@ -1,6 +1,8 @@
 // GptConfig: presets, validation, YAML overrides with file:line errors, JSON round trip.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "agent/gpt.hpp"
 #include "sim/world/error.hpp"
 
@@ -104,6 +106,22 @@ TEST(GptConfig, JsonRoundTripAndMismatch) {
   EXPECT_EQ(*other.architecture_mismatch(c), "cnn_channels: [16, 32, 64, 64] vs [16, 32, 64, 128]");
   EXPECT_THROW(gpt_config_from_json("{\"n_layer\": 2}", "ckpt"), Error);
   EXPECT_THROW(gpt_config_from_json("not json", "ckpt"), Error);
+  // An integer field that does not fit an int, or is not an integer, is named for that (nlohmann
+  // alone would squeeze 10^12 into 32 bits and the range check would then complain of "< 1").
+  auto error_for = [&](const char* field, const nlohmann::json& value) {
+    nlohmann::json j = nlohmann::json::parse(gpt_config_to_json(c));
+    j[field] = value;
+    try {
+      gpt_config_from_json(j.dump(), "ckpt");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_for("batch_size", 1000000000000LL), "ckpt: config: batch_size: out of range for an integer: 1000000000000");
+  EXPECT_EQ(error_for("n_head", -5000000000LL), "ckpt: config: n_head: out of range for an integer: -5000000000");
+  EXPECT_EQ(error_for("warmup_steps", 2.5), "ckpt: config: warmup_steps: expected an integer, got 2.5");
+  EXPECT_EQ(error_for("batch_size", 0), "ckpt: config: batch_size: must be >= 1");
 }
 
 }  // namespace

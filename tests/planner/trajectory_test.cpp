@@ -94,6 +94,30 @@ TEST(Trajectory, HeadingIsHeldThroughAStop) {
   }
 }
 
+// A stop that overshoots its waypoint and rolls back slowly (what the planner makes of SUMO's
+// last step, 0.5 m/s to rest within 6 mm): the heading stays that of the approach. Only a
+// faster backward motion is a turn round.
+TEST(Trajectory, ASlowRollBackAfterAStopKeepsTheHeading) {
+  // Along +y: v(t) = 0.5 - t, so the ego stops at t = 0.5 and rolls back to 0.2 m/s at t = 0.7.
+  Piece overshoot;
+  overshoot.duration = 0.7;
+  overshoot.coeffs(1, 1) = 0.5;
+  overshoot.coeffs(1, 2) = -0.5;
+  const Trajectory traj({overshoot}, M_PI / 2, 2.7);
+  for (double t : {0.2, 0.49, 0.55, 0.6, 0.7}) {
+    const FlatState s = traj.evaluate(t);
+    EXPECT_NEAR(s.theta, M_PI / 2, 1e-9) << t;
+    EXPECT_NEAR(s.v, std::abs(0.5 - t), 1e-9) << t;
+    EXPECT_EQ(s.phi, 0.0) << t;
+  }
+  ASSERT_LT(traj.evaluate(0.7).v, kHeadingSpeed);  // the roll back stays below kHeadingSpeed
+  // Backwards at 0.5 m/s (> kHeadingSpeed): the velocity's own direction, as before.
+  Piece reverse = overshoot;
+  reverse.duration = 1.0;
+  const Trajectory turned({reverse}, M_PI / 2, 2.7);
+  EXPECT_NEAR(turned.evaluate(1.0).theta, -M_PI / 2, 1e-9);
+}
+
 TEST(Trajectory, SampleCoversZeroToTheEndAndAgreesWithEvaluate) {
   const Trajectory traj = stop_and_stand();
   const std::vector<FlatState> states = traj.sample(0.3);

@@ -197,6 +197,11 @@ std::vector<Case> cases() {
       {"ShardOutOfRange", run + "{fx}/scenario.yaml --shard 3/2", 2, {"--shard: need 1 <= i <= n"}},
       {"ShardText", run + "{fx}/scenario.yaml --shard half", 2, {"--shard: expected i/n"}},
       {"InputIsAFolder", run + "{fx}", 2, {"input", "is a folder, not a file"}},
+      {"InputIsTheOutsResults",
+       "run {dir}/o/results.json --out {dir}/o",
+       2,
+       {"--out's results.json: {dir}/o/results.json is also the input"},
+       {{"o/results.json", "name: x\n"}}},
       {"InputMissing", run + "{dir}/none.yaml", 2, {"no such file: {dir}/none.yaml"}},
       {"OutIsAFile",
        "run {fx}/scenario.yaml --out {fx}/results.json",
@@ -526,6 +531,22 @@ std::vector<Case> cases() {
        2,
        {"{dir}/b.json: not a bevsim results document"},
        {{"b.json", "[1, 2]"}}},
+      {"BaselineIsTheOutsResults",
+       regress + "--baseline {dir}/out/results.json",
+       2,
+       {"--out's results.json: {dir}/out/results.json is also --baseline"},
+       {{"out/results.json", results([](json&) {})}}},
+      {"BaselineIsTheJunit",
+       regress + "--baseline {fx}/results.json --junit {fx}/results.json",
+       2,
+       {"--junit: {fx}/results.json is also --baseline"}},
+      {"BaselineOfOtherSettings",
+       regress + "--baseline {dir}/b.json",
+       2,
+       {"this run: settings.background: \"scenario\" differs from \"replay\" of {dir}/b.json"},
+       {{"b.json", results([](json& d) {
+           d["settings"] = {{"background", "replay"}, {"decide_every", 1}, {"duration_s", 0.0}};
+         })}}},
       {"BaselineEmpty",
        regress + "--baseline {dir}/b.json",
        2,
@@ -675,6 +696,25 @@ std::vector<Case> cases() {
        {"{dir}/b.json: policy: `idm` differs from `expert` of {fx}/results.json"},
        {{"b.json", results([](json& d) {
            d["policy"] = "idm";
+           d["scenarios"][0]["name"] = "other";
+         })}}},
+      {"MergeOtherSettings",
+       "merge {dir}/a.json {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: settings.duration_s: 40.0 differs from 0.0 of {dir}/a.json"},
+       {{"a.json", results([](json& d) {
+           d["settings"] = {{"background", "scenario"}, {"decide_every", 1}, {"duration_s", 0.0}};
+         })},
+        {"b.json", results([](json& d) {
+           d["settings"] = {{"background", "scenario"}, {"decide_every", 1}, {"duration_s", 40.0}};
+           d["scenarios"][0]["name"] = "other";
+         })}}},
+      {"MergeSettingsOfOneOnly",
+       "merge {dir}/a.json {fx}/results.json --out {dir}/m.json",
+       2,
+       {"{fx}/results.json: settings: missing, but {dir}/a.json records them"},
+       {{"a.json", results([](json& d) {
+           d["settings"] = {{"background", "replay"}, {"decide_every", 1}, {"duration_s", 0.0}};
            d["scenarios"][0]["name"] = "other";
          })}}},
       {"MergeNotJson",
@@ -914,6 +954,19 @@ std::vector<Case> cases() {
        "train --data {dir}/none.db --preset tiny --out {dir}/m.pt --steps 1",
        2,
        {"{dir}/none.db: cannot open log: no such file"}},
+      {"TrainOutIsTheData",
+       "train --data {dir}/l.db --preset tiny --out {dir}/l.db --steps 1",
+       2,
+       {"--data: {dir}/l.db is also --out ({dir}/l.db)"}},
+      {"TrainExportIsTheOut",
+       "train --data {dir}/l.db --preset tiny --out {dir}/m.pt --export {dir}/./m.pt --steps 1",
+       2,
+       {"--export: {dir}/./m.pt is also --out ({dir}/m.pt)"}},
+      {"TrainOutIsTheConfig",
+       "train --data {dir}/l.db --config {dir}/c.yaml --out {dir}/c.yaml --steps 1",
+       2,
+       {"--config: {dir}/c.yaml is also --out"},
+       {{"c.yaml", "preset: tiny\n"}}},
       {"TrainSameLogTwice",
        "train --data {dir}/l.db,{dir}/l.db --preset tiny --out {dir}/m.pt --steps 1",
        2,

@@ -101,6 +101,31 @@ TEST(CliRecord, TwoWorkersWriteTheSameScenesAsOne) {
   EXPECT_FALSE(fs::exists(two + ".part-grid3-s1")) << "part files are removed after the merge";
 }
 
+// `record --resume` does not take a run recorded on another version of the scenario's network
+// for this one: it names the run and both hashes, and records nothing.
+TEST(CliRecord, ResumeRefusesARunRecordedOnAChangedNetwork) {
+  const std::string dir = tmp("changed-net");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* file : {"highway.yaml", "highway.net.xml", "vehicles.trips.xml"})
+    fs::copy_file(kRoot + "/scenarios/highway/" + file, dir + "/" + file);
+  const std::string db = dir + "/log.db";
+  const std::string args = " " + dir + "/highway.yaml --egos ego --min-scene-s 2 --duration 3 --out " + db;
+  ASSERT_EQ(run_bevsim("record" + args, db + ".1.log"), 0) << bevsim::read_file(db + ".1.log");
+  const auto size_before = fs::file_size(db);
+  // Unchanged: nothing to do.
+  ASSERT_EQ(run_bevsim("record" + args + " --resume", db + ".2.log"), 0) << bevsim::read_file(db + ".2.log");
+  EXPECT_NE(bevsim::read_file(db + ".2.log").find("nothing to do"), std::string::npos);
+  // The same network file with one more comment line hashes differently.
+  std::ofstream(dir + "/highway.net.xml", std::ios::app) << "<!-- edited -->\n";
+  EXPECT_EQ(run_bevsim("record" + args + " --resume", db + ".3.log"), 2);
+  const std::string log = bevsim::read_file(db + ".3.log");
+  EXPECT_NE(log.find("holds highway seed"), std::string::npos) << log;
+  EXPECT_NE(log.find("recorded on a network with content hash"), std::string::npos) << log;
+  EXPECT_NE(log.find(dir + "/highway.net.xml now hashes"), std::string::npos) << log;
+  EXPECT_EQ(fs::file_size(db), size_before);
+}
+
 TEST(CliRender, WritesFramesAndAVideo) {
   const std::string out = tmp("render");
   fs::remove_all(out);
