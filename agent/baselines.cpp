@@ -76,8 +76,9 @@ class ExtendedReference {
   Vec2 last_, step_;
 };
 
-// A polyline walked by arc length; past its end it goes straight on along the last segment.
-class Polyline {
+// A path of points walked by arc length; past its end it goes straight on along the last
+// segment.
+class WalkedPath {
  public:
   void add(const Vec2& p) {
     if (!points_.empty() && (p - points_.back()).norm() < 1e-9) return;
@@ -107,7 +108,7 @@ class Polyline {
 // the reference's path (a smoothstep, flat at both ends: the join leaves `start` along the
 // reference's direction and meets the path along it, and it follows the path's curves).
 // Returns the first tick past the join.
-std::size_t add_join(Polyline& path, const ExtendedReference& reference, const Vec2& start,
+std::size_t add_join(WalkedPath& path, const ExtendedReference& reference, const Vec2& start,
                      std::size_t first, double join_m) {
   constexpr std::size_t kJoinSearchTicks = 1200;
   const Vec2 offset = start - reference.position(first);
@@ -130,12 +131,12 @@ std::size_t add_join(Polyline& path, const ExtendedReference& reference, const V
 //    slide's start by a join to the path past its end: the ego stops where the reference
 //    stopped, and changes lanes by driving, as a car must, once the reference drives on.
 // A join is at least kJoinMinM long, and longer for a larger offset or speed.
-Polyline catch_up_path(const ExtendedReference& reference, std::size_t at, const Pose& ego,
+WalkedPath catch_up_path(const ExtendedReference& reference, std::size_t at, const Pose& ego,
                        double speed, std::optional<std::size_t> slide, std::size_t slide_end) {
   constexpr double kOnPathM = 0.3, kOnPathRad = 0.2;
   constexpr double kJoinMinM = 12.0, kJoinPerOffset = 4.0, kJoinHeadwayS = 2.0;
   constexpr std::size_t kPathTicks = 4 * kDecisionSteps, kAheadSearchTicks = 1200;
-  Polyline path;
+  WalkedPath path;
   const Vec2 start = ego.position();
   const Vec2 along_path = reference.heading(at);
   const Vec2 offset = start - reference.position(at);
@@ -167,18 +168,20 @@ Polyline catch_up_path(const ExtendedReference& reference, std::size_t at, const
 }
 
 // Waypoints along catch_up_path for an ego that has fallen behind and moves at `speed`: the
-// speed of waypoint i is the reference's speed at tick at+i, but at most kCatchUpAccelMps2 * t
-// faster than the ego's now, so that a stopped ego gets a departure it can drive instead of
-// the reference's speed at once.
+// speed of waypoint i is the reference's speed at tick at+i, raised by `catch_up_share` of it
+// to win back the lag, but at most kCatchUpAccelMps2 * t faster than the ego's now, so that a
+// stopped ego gets a departure it can drive instead of the reference's speed at once.
 std::vector<Vec2> catch_up(const ExtendedReference& reference, std::size_t at, const Pose& ego,
-                           double speed, std::optional<std::size_t> slide, std::size_t slide_end) {
+                           double speed, std::optional<std::size_t> slide, std::size_t slide_end,
+                           double catch_up_share) {
   constexpr double kCatchUpAccelMps2 = 1.5;
-  Polyline path = catch_up_path(reference, at, ego, speed, slide, slide_end);
+  WalkedPath path = catch_up_path(reference, at, ego, speed, slide, slide_end);
   std::vector<Vec2> out;
   out.reserve(kDecisionSteps);
   double along = 0.0, v = speed;
   for (int i = 1; i <= kDecisionSteps; ++i) {
-    v = std::min(reference.speed(at + static_cast<std::size_t>(i)), v + kCatchUpAccelMps2 * kDecisionDt);
+    v = std::min((1.0 + catch_up_share) * reference.speed(at + static_cast<std::size_t>(i)),
+                 v + kCatchUpAccelMps2 * kDecisionDt);
     along += v * kDecisionDt;
     out.push_back(path.at(along));
   }
@@ -241,9 +244,15 @@ Decision TrackPolicy::decide_on_reference(const PolicyInput& input,
   if (slide) {  // a slide goes on until SUMO's lane change ends
     while (slide_end < at + 4 * kDecisionSteps && ref.slides_into(slide_end + 1)) ++slide_end;
   }
+  // Behind the timetable, the ego drives up to kCatchUpMaxShare faster than the reference did
+  // (kCatchUpSharePerM per metre of lag), so that it wins the lag back: with a replayed
+  // background the reference's follower comes on at the reference's pace.
+  constexpr double kCatchUpMaxShare = 0.2, kCatchUpSharePerM = 0.005;
+  const double lag_m = (ref.position(tick) - now.position()).norm();
+  const double catch_up_share = at < tick ? std::min(kCatchUpMaxShare, kCatchUpSharePerM * lag_m) : 0.0;
   std::vector<Vec2> targets;
-  if (slide || (ref.position(tick) - now.position()).norm() > kOnScheduleM) {
-    targets = catch_up(ref, at, now, input.history->back().ego.speed, slide, slide_end);
+  if (slide || lag_m > kOnScheduleM) {
+    targets = catch_up(ref, at, now, input.history->back().ego.speed, slide, slide_end, catch_up_share);
   } else {
     targets.reserve(kDecisionSteps);
     for (int i = 1; i <= kDecisionSteps; ++i) targets.push_back(ref.position(at + static_cast<std::size_t>(i)));

@@ -30,11 +30,14 @@ class ExpertReplayPolicy final : public ReferencePolicy {
 // path, not a driver: with `background: replay` it must reproduce the expert.
 // m is the reference tick that the ego is at: k while it keeps to the reference's timetable
 // (within 2 m of the reference's position at k). When it has fallen behind (after a braking
-// fallback), m is the reference tick, between the last one matched and k, whose position is
-// nearest to the ego, and the waypoints follow the reference's path from there at the
-// reference's speeds, reached from the ego's own speed at 1.5 m/s^2 at most. Without that it
-// would be asked to jump to where the reference is at k, a plan that no planner can meet, and
-// it would never start again.
+// fallback), m is the reference tick, between the last one matched and k, nearest to the ego
+// along the reference's heading, and the waypoints follow the reference's path from there at
+// the reference's speeds, reached from the ego's own speed at 1.5 m/s^2 at most. Without that
+// it would be asked to jump to where the reference is at k, a plan that no planner can meet,
+// and it would never start again. An ego off the reference's path joins it smoothly, and where
+// the reference slides sideways while (nearly) standing, which SUMO's continuous lane change
+// does and no car can, the ego stops where the reference stopped and changes lanes by driving
+// once the reference drives on (agent/baselines.cpp, catch_up_path).
 class TrackPolicy final : public ReferencePolicy {
  public:
   std::string name() const override { return "track"; }

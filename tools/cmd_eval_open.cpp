@@ -1,15 +1,20 @@
 // bevsim eval-open: open-loop decision metrics (ADE/FDE/ADR/FDR at 0.5..4 s) of a policy on
 // logged frames. Every policy is evaluated on the same frames: the end frames of the dataset's
-// samples (K frames of history, 4 s of logged future) of the chosen split.
+// samples with --context frames of history (16 by default, for every policy; a GPT reads the
+// last K of them) and 4 s of logged future, of the chosen split. No policy sees a frame after
+// the decision: idm's route is the edges driven so far, extended straight on.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "agent/baselines.hpp"
 #include "agent/dataset.hpp"
 #include "agent/idm_policy.hpp"
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
+#include "sim/world/route.hpp"
 #include "sim/score/metrics.hpp"
 #include "sim/sumo/sumo_world.hpp"
 #include "tools/command.hpp"
@@ -31,6 +36,7 @@ struct EvalArgs {
   double val_fraction = 0.1;
   std::vector<std::string> val_families;
   long max_samples = 0;
+  std::uint64_t seed = 0;
   std::string device = "cpu";
 };
 
@@ -66,6 +72,16 @@ class OpenLoopPredictor {
     return fallback;
   }
 
+  bool is_gpt() const {
+#ifdef BEVSIM_HAVE_GPT
+    return model_ != nullptr;
+#else
+    return false;
+#endif
+  }
+
+  // `window` holds k frames of history then the logged future; `sample` is the GPT's input at
+  // the same decision (its own K frames), unused by the other policies.
   std::vector<Vec2> predict(const std::vector<Frame>& window, int k, const agent::GptSample& sample,
                             const RoadMap& map) {
     const std::size_t now = static_cast<std::size_t>(k - 1);
@@ -74,19 +90,23 @@ class OpenLoopPredictor {
       return decide(cv, window, now, map, {});
     }
     if (spec_ == "idm") {
-      // The navigation route: the edges the logged ego drives along in this window.
+      // The navigation route: the edges the logged ego has driven along up to the decision,
+      // straight on from there (the logged future would tell it which way the ego turns).
+      constexpr double kRouteAheadM = 300.0;
       std::vector<Vec2> driven;
-      for (const Frame& f : window) driven.push_back(f.ego.pose.position());
-      const std::vector<std::string> route = route_from_positions(map, driven);
+      for (std::size_t i = 0; i <= now; ++i) driven.push_back(window[i].ego.pose.position());
+      const std::vector<std::string> route =
+          extend_route_straight(map, route_from_positions(map, driven), kRouteAheadM);
       agent::IdmPolicy idm;
       idm.begin_run(map);
       return decide(idm, window, now, map, route);
     }
 #ifdef BEVSIM_HAVE_GPT
     // The decision at s_K sees BEV_1..K and motions a_1..a_{K-1}; the causal mask keeps a_K out.
-    const agent::GptOutputs out = model_->forward(sample.bev.data(), sample.motion.data(), k);
+    const int model_k = model_->config().context_steps;
+    const agent::GptOutputs out = model_->forward(sample.bev.data(), sample.motion.data(), model_k);
     std::vector<Vec2> w;
-    const float* last = out.waypoints.data() + static_cast<std::size_t>(k - 1) * 2 * agent::kGptWaypoints;
+    const float* last = out.waypoints.data() + static_cast<std::size_t>(model_k - 1) * 2 * agent::kGptWaypoints;
     for (int i = 0; i < agent::kGptWaypoints; ++i) {
       w.emplace_back(last[2 * i], last[2 * i + 1]);
       if (!w.back().allFinite())
@@ -148,9 +168,14 @@ int eval_command(const EvalArgs& args) {
     throw Error("--split: must be val, train or all, not `" + args.split + "`");
   check_policy_options(args.policy, 1);
   OpenLoopPredictor predictor(args.policy, args.device);
+  const int model_k = predictor.context(0);  // 0: not a GPT
+  if (model_k > args.context)
+    throw Error("--context: " + std::to_string(args.context) + " is shorter than the model's K = " +
+                std::to_string(model_k) + "; every policy is scored on the decisions that --context allows, so give "
+                "--context " + std::to_string(model_k) + " or more");
   prepare_output_dir(args.out, "--out");
   agent::DatasetConfig config;
-  config.context_steps = predictor.context(args.context);
+  config.context_steps = args.context;
   config.bev_size = predictor.bev_size(224);
   config.stride = args.stride;
   config.val_fraction = args.val_fraction;
@@ -158,6 +183,14 @@ int eval_command(const EvalArgs& args) {
   const std::vector<std::string> logs = split_commas(args.data);
   if (logs.empty()) throw Error("--data: give one or more log databases, separated by commas");
   const agent::Dataset dataset = agent::Dataset::open(logs, config);
+  // The GPT's inputs come from the same logs with its own K: the same scenes, and every end frame
+  // of `dataset` is one of its end frames too (K <= --context).
+  std::optional<agent::Dataset> model_dataset;
+  if (model_k > 0 && model_k != args.context) {
+    agent::DatasetConfig model_config = config;
+    model_config.context_steps = model_k;
+    model_dataset.emplace(agent::Dataset::open(logs, model_config));
+  }
   std::vector<agent::SampleRef> refs;
   for (agent::Split split : {agent::Split::train, agent::Split::val})
     if (args.split == "all" || args.split == to_string(split))
@@ -165,14 +198,22 @@ int eval_command(const EvalArgs& args) {
   std::sort(refs.begin(), refs.end(), [](const agent::SampleRef& a, const agent::SampleRef& b) {
     return a.scene != b.scene ? a.scene < b.scene : a.end < b.end;
   });
-  if (args.max_samples > 0 && refs.size() > static_cast<std::size_t>(args.max_samples))
+  if (args.max_samples > 0 && refs.size() > static_cast<std::size_t>(args.max_samples)) {
+    // A seeded sample across all scenes (the first N in scene order would be a few scenes of one
+    // network), evaluated in scene order.
+    refs = agent::shuffled(std::move(refs), args.seed);
     refs.resize(static_cast<std::size_t>(args.max_samples));
+    std::sort(refs.begin(), refs.end(), [](const agent::SampleRef& a, const agent::SampleRef& b) {
+      return a.scene != b.scene ? a.scene < b.scene : a.end < b.end;
+    });
+  }
   if (refs.empty())
     throw Error("--data: no samples in split `" + args.split + "` (see --split, --val-fraction and --val-family; a "
                 "sample needs a scene of at least --context + 40 frames, here " + std::to_string(config.context_steps + 40) +
                 ")");
 
   agent::SampleBuilder builder(dataset);
+  agent::SampleBuilder model_builder(model_dataset ? *model_dataset : dataset);
   std::map<std::size_t, RoadMap> maps;
   std::vector<MetricMap> per_decision;
   std::map<std::size_t, std::vector<MetricMap>> per_scene;
@@ -180,7 +221,7 @@ int eval_command(const EvalArgs& args) {
   for (std::size_t i = 0; i < refs.size(); ++i) {
     const agent::SampleRef& ref = refs[i];
     const std::vector<Frame> window = builder.window(ref);
-    builder.build(ref, sample);
+    if (predictor.is_gpt()) model_builder.build(ref, sample);  // rasterizing is for the GPT alone
     const agent::DatasetScene& scene = dataset.scenes()[ref.scene];
     auto it = maps.find(scene.network);
     if (it == maps.end()) it = maps.emplace(scene.network, load_road_map(dataset.network_paths()[scene.network])).first;
@@ -215,6 +256,7 @@ int eval_command(const EvalArgs& args) {
     if (s.valid) summary[k] = round_metric(s.value);
   doc["summary"] = {{"scenarios", per_scene.size()},
                     {"decisions", per_decision.size()},
+                    {"context", args.context},
                     {"failed_decisions", predictor.failures()},  // scored as braking
                     {"metrics", summary}};
   write_file_atomic(args.out + "/results.json", dump_json(doc));
@@ -243,7 +285,8 @@ const CommandRegistration registration(
       app.add_option("--split", args->split, "val, train or all")->capture_default_str();
       app.add_option("--out,-o", args->out, "output folder")->capture_default_str();
       app.add_option("--context", args->context,
-                     "K frames of history for non-GPT policies (GPT: the model's)")
+                     "frames of history before each decision, the same for every policy, so that all are "
+                     "scored on the same decisions (a GPT reads the last K; must be >= its K)")
           ->check(int_range(1, 1000))
           ->capture_default_str();
       app.add_option("--stride", args->stride, "evaluate every n-th frame of a scene")
@@ -254,8 +297,11 @@ const CommandRegistration registration(
           ->capture_default_str();
       app.add_option("--val-family", args->val_families, "as in `bevsim train`");
       app.add_option("--max-samples", args->max_samples,
-                     "evaluate at most this many decisions (0 = all)")
+                     "evaluate at most this many decisions, a seeded sample across scenes (0 = all)")
           ->check(int_range(0, 1000000000));
+      app.add_option("--seed", args->seed, "seed of the --max-samples sample, in [0, 2^53]")
+          ->check(int_range(0, 9007199254740992LL))
+          ->capture_default_str();
       add_device_option(app, args->device, "torch device for gpt policies");
       return [args] { return eval_command(*args); };
     });

@@ -142,6 +142,7 @@ class RequestReader {
 };
 
 int run_plan(const std::string& in_path, const std::string& out_path, double sample_dt) {
+  check_distinct_files({{"--in", in_path}, {"--out", out_path, true}});
   if (!std::isfinite(sample_dt) || !(sample_dt > 0.0)) {
     throw Error("--sample-dt: must be a finite number > 0");
   }

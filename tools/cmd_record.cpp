@@ -2,6 +2,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
 
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
@@ -56,6 +58,14 @@ int record_command(const RecordArgs& args) {
     std::printf("record: removed %d part log(s) left next to %s by a killed record\n", n, args.out.c_str());
   LogWriter writer = LogWriter::open(args.out);  // a file that is not a log fails here
   const auto recorded = recorded_runs(args.out);
+  // The settings each run is recorded with, kept in the log's meta table: a resumed record must
+  // not add runs of another duration or ego choice to the ones it completes.
+  const nlohmann::json settings = {{"duration_s", args.duration_s}, {"egos", args.egos}, {"min_scene_s", args.min_scene_s}};
+  auto settings_key = [](const SuiteItem& item) {
+    return "record:" + item.scenario.name + ":" + std::to_string(item.seed);
+  };
+  std::optional<LogReader> reader;
+  if (!recorded.empty()) reader.emplace(LogReader::open(args.out));
   std::vector<SuiteItem> todo;
   std::vector<std::string> present;
   for (const SuiteItem& item : suite.items) {
@@ -68,6 +78,11 @@ int record_command(const RecordArgs& args) {
         throw Error("--out: " + args.out + " holds " + item.scenario.name + " seed " + std::to_string(item.seed) +
                     " recorded on a network with content hash " + run->second + ", but " + item.scenario.network +
                     " now hashes " + hash + "; record the changed scenario into another --out");
+      const std::string stored = reader->meta(settings_key(item));
+      if (!stored.empty() && stored != settings.dump())
+        throw Error("--out: " + args.out + " holds " + item.scenario.name + " seed " + std::to_string(item.seed) +
+                    " recorded with " + stored + ", but this record has " + settings.dump() +
+                    " (--duration, --egos, --min-scene-s); give the same settings, or another --out");
       present.push_back(item.scenario.name + " seed " + std::to_string(item.seed));
     } else {
       todo.push_back(item);
@@ -108,6 +123,7 @@ int record_command(const RecordArgs& args) {
       const std::string part = part_of(todo[appended]);
       if (r.status == "ok") {
         writer.append_log(part);
+        writer.set_meta(settings_key(todo[appended]), settings.dump());
         total.frames += r.ticks;
         total.scenes += static_cast<long>(r.counters.at("scenes"));
         total.scene_hours += r.counters.at("scene_hours");

@@ -75,12 +75,13 @@ int regress_command(const RegressArgs& args) {
   check_policy_options(args.policy, 1);
   const std::string policy_name = make_policy(args.policy, args.device)->name();
   // Everything that can be refused is refused before the suite runs; no output may be an input.
-  check_distinct_files({{"--baseline", args.baseline},
-                        {"--junit", args.junit},
-                        {"--out's results.json", args.out + "/results.json"},
-                        {"--out's run.json", args.out + "/run.json"},
-                        {"the suite", args.suite},
-                        {"--tolerance", args.tolerance}});
+  std::vector<NamedPath> files = {{"--baseline", args.baseline, args.update_baseline},
+                                  {"--junit", args.junit, true},
+                                  {"--out's results.json", args.out + "/results.json", true},
+                                  {"--out's run.json", args.out + "/run.json", true},
+                                  {"--tolerance", args.tolerance}};
+  for (const NamedPath& input : suite_inputs(suite)) files.push_back(input);
+  check_distinct_files(files);
   nlohmann::json baseline;
   if (args.update_baseline) {
     prepare_output_file(args.baseline, "--baseline");

@@ -31,9 +31,13 @@ struct RunArgs {
 int run_command(const RunArgs& args) {
   const auto wall_start = std::chrono::steady_clock::now();
   check_distinct_files({{"the input", args.input},
-                        {"--out's results.json", args.out + "/results.json"},
-                        {"--out's run.json", args.out + "/run.json"}});
+                        {"--out's results.json", args.out + "/results.json", true},
+                        {"--out's run.json", args.out + "/run.json", true}});
   Suite suite = load_suite(args.input);
+  std::vector<NamedPath> files = suite_inputs(suite);
+  files.push_back({"--out's results.json", args.out + "/results.json", true});
+  files.push_back({"--out's run.json", args.out + "/run.json", true});
+  check_distinct_files(files);
   check_suite_checks(suite);
   check_policy_options(args.policy, args.decide_every);
   if (args.seed >= 0) {

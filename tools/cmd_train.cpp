@@ -98,14 +98,11 @@ int train_command(const TrainArgs& args) {
   // The outputs are checked before any work: a read-only folder fails now, not at the first save,
   // and no output may be an input or another output.
   std::vector<NamedPath> files = {
-      {"--out", args.out},
-      {"--export", args.export_path},
-      {"the curves file", std::filesystem::path(args.out).replace_extension(".train.csv").string()},
+      {"--out", args.out, true},
+      {"--export", args.export_path, true},
+      {"the curves file", std::filesystem::path(args.out).replace_extension(".train.csv").string(), true},
       {"--config", args.config}};
-  std::vector<std::string> logs_once;  // a log given twice is refused below, with its own message
-  for (const std::string& log : split_commas(args.data))
-    if (std::find(logs_once.begin(), logs_once.end(), log) == logs_once.end()) logs_once.push_back(log);
-  for (const std::string& log : logs_once) files.push_back({"--data", log});
+  for (const std::string& log : split_commas(args.data)) files.push_back({"--data", log});
   check_distinct_files(files);
   prepare_output_file(args.out, "--out");
   if (!args.export_path.empty()) prepare_output_file(args.export_path, "--export");

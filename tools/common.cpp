@@ -145,12 +145,28 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const std::str
   run["command"] = command;
   run["input"] = suite.file;
   run["policy"] = policy_spec;
+  // The model's content hash: which weights made these results (a path says nothing once the
+  // file is retrained in place).
+  if (policy_spec.rfind("gpt:", 0) == 0) run["model_hash"] = file_hash(policy_spec.substr(4));
   run["seeds"] = nlohmann::json::array();
   for (const SuiteItem& item : suite.items) run["seeds"].push_back(item.seed);
   run["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   write_file_atomic(dir + "/run.json", dump_json(run));
   std::printf("wrote %s (%zu scenarios, %d failed)\n", results_path.c_str(), results.size(), failed);
   return failed;
+}
+
+std::vector<NamedPath> suite_inputs(const Suite& suite) {
+  std::vector<NamedPath> files = {{"the suite", suite.file}};
+  for (const SuiteItem& item : suite.items) {
+    const Scenario& s = item.scenario;
+    const std::string of = " of scenario " + s.name;
+    files.push_back({"the scenario file" + of, s.file});
+    files.push_back({"the network" + of, s.network});
+    for (const std::string& r : s.routes) files.push_back({"a routes file" + of, r});
+    for (const std::string& a : s.additional) files.push_back({"an additional file" + of, a});
+  }
+  return files;
 }
 
 void check_suite_checks(const Suite& suite) {

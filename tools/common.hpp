@@ -9,6 +9,7 @@
 
 #include "sim/loop/runner.hpp"
 #include "sim/world/policy.hpp"
+#include "sim/world/io.hpp"
 #include "sim/world/results.hpp"
 #include "sim/world/scenario.hpp"
 #include "tools/workers.hpp"
@@ -49,6 +50,10 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const std::str
                       const std::vector<ScenarioResult>& results, const RunOptions& options,
                       const std::string& command, const std::string& policy_spec,
                       std::chrono::steady_clock::time_point wall_start);
+
+// The files a suite reads (its own file, and each scenario's YAML, network, routes and additional
+// files), for check_distinct_files against a command's outputs.
+std::vector<NamedPath> suite_inputs(const Suite& suite);
 
 // Refuses, before anything runs, a scenario whose `checks:` name a metric key that a closed-loop
 // result does not have (bevsim::Error "file:line: checks.<key>: why").

@@ -119,6 +119,10 @@ class LogWriter {
   // naming `other_path` if it is not a readable bevsim log of this format.
   void append_log(const std::string& other_path);
 
+  // Sets a key of the meta table (for tools' own bookkeeping, e.g. the settings a run was
+  // recorded with; the keys this header lists are the log's and refused). Not while a run is open.
+  void set_meta(const std::string& key, const std::string& value);
+
   bool in_run() const;
   const std::string& path() const;
 
@@ -183,6 +187,8 @@ class LogReader {
   static void check_network(const SceneMeta& scene, const std::string& network_path);
 
   const std::string& path() const;
+  // A key of the meta table (LogWriter::set_meta), or empty when the log has none.
+  std::string meta(const std::string& key) const;
   std::string bevsim_version() const;  // the version that created the file
   std::string created_at() const;      // UTC, ISO 8601
 

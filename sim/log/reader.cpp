@@ -387,6 +387,11 @@ void LogReader::check_network(const SceneMeta& scene, const std::string& network
 
 const std::string& LogReader::path() const { return impl_->c->path; }
 std::string LogReader::bevsim_version() const { return impl_->bevsim_version; }
+std::string LogReader::meta(const std::string& key) const {
+  const auto all = read_meta(*impl_->c);
+  const auto it = all.find(key);
+  return it == all.end() ? std::string() : it->second;
+}
 std::string LogReader::created_at() const { return impl_->created_at; }
 
 }  // namespace bevsim

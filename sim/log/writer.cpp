@@ -418,6 +418,16 @@ void LogWriter::append_log(const std::string& other_path) {
   exec("DETACH DATABASE part", "cannot detach");
 }
 
+void LogWriter::set_meta(const std::string& key, const std::string& value) {
+  if (impl_->in_run) throw Error(impl_->c->path + ": set_meta: a run is open");
+  if (key == "format_version" || key == "bevsim_version" || key == "created_at")
+    throw Error(impl_->c->path + ": set_meta: `" + key + "` is the log's own key");
+  Stmt set(*impl_->c, "INSERT OR REPLACE INTO meta(key, value) VALUES (?1, ?2)");
+  set.text(1, key);
+  set.text(2, value);
+  set.run(*impl_->c, "cannot write meta");
+}
+
 bool LogWriter::in_run() const { return impl_->in_run; }
 const std::string& LogWriter::path() const { return impl_->c->path; }
 

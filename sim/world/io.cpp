@@ -25,6 +25,9 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
                   ec.message());
   }
   if (fs::is_directory(target, ec)) throw Error(path + ": cannot write: it is a folder");
+  // A device or FIFO would be replaced by a regular file (the write renames into place).
+  if (fs::exists(fs::symlink_status(target, ec)) && !fs::is_regular_file(target, ec) && !fs::is_symlink(target, ec))
+    throw Error(path + ": cannot write: it exists and is not a regular file (a device, FIFO or socket)");
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
@@ -127,6 +130,8 @@ void prepare_output_file(const std::string& path, const std::string& what) {
   if (path.empty()) throw Error(what + ": the output file name is empty");
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw Error(what + ": " + path + ": is a folder, not a file");
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    throw Error(what + ": " + path + ": exists and is not a regular file (a device, FIFO or socket)");
   const fs::path parent = fs::path(path).parent_path();
   const std::string folder = parent.empty() ? "." : parent.string();
   if (fs::exists(folder, ec) && !fs::is_directory(folder, ec))
@@ -148,7 +153,10 @@ void check_distinct_files(const std::vector<NamedPath>& paths) {
   for (std::size_t i = 0; i < paths.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (paths[i].path.empty() || paths[j].path.empty() || resolved[i] != resolved[j]) continue;
-      throw Error(paths[i].what + ": " + paths[i].path + " is also " + paths[j].what + " (" + paths[j].path +
+      if (!paths[i].output && !paths[j].output) continue;
+      const NamedPath& out = paths[i].output ? paths[i] : paths[j];  // named first: it is the one to change
+      const NamedPath& other = paths[i].output ? paths[j] : paths[i];
+      throw Error(out.what + ": " + out.path + " is also " + other.what + " (" + other.path +
                   "); writing it would destroy the other, so give another file");
     }
   }

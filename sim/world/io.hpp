@@ -40,10 +40,12 @@ void prepare_output_file(const std::string& path, const std::string& what);
 struct NamedPath {
   std::string what;
   std::string path;
+  bool output = false;  // the command writes it
 };
-// Throws bevsim::Error "<what>: <path> is also <other what> (<other path>); ..." when two of
-// `paths` name the same file (compared after resolving `.`, `..` and symlinks, so that an output
-// never overwrites an input, or another output of the same command). Empty paths are skipped.
+// Throws bevsim::Error "<what>: <path> is also <other what> (<other path>); ..." (the output
+// named first) when an output of `paths` names the same file as another path (compared after
+// resolving `.`, `..` and symlinks, so that an output never overwrites an input, or another
+// output of the same command). Two inputs may coincide. Empty paths are skipped.
 void check_distinct_files(const std::vector<NamedPath>& paths);
 
 // FNV-1a 64-bit hash of bytes, as 16 lowercase hex digits. Used for content hashes of networks

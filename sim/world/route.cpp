@@ -229,6 +229,62 @@ RoutePath smooth_corners(const RoutePath& path, int passes, double max_cut_m) {
   return out;
 }
 
+namespace {
+
+// The direction (unit) of a polyline's first or last segment; zero for a degenerate one.
+Vec2 end_direction(const Polyline& line, bool at_start) {
+  if (line.size() < 2) return Vec2::Zero();
+  const Vec2 d = at_start ? Vec2(line[1] - line[0]) : Vec2(line[line.size() - 1] - line[line.size() - 2]);
+  return d.norm() > 1e-9 ? Vec2(d.normalized()) : Vec2::Zero();
+}
+
+}  // namespace
+
+std::vector<std::string> extend_route_straight(const RoadMap& map, std::vector<std::string> route,
+                                               double ahead_m) {
+  if (route.empty()) return route;
+  std::map<std::string, std::vector<const Lane*>> lanes_of;
+  for (const Lane& lane : map.lanes)
+    if (lane.drivable && !lane.internal) lanes_of[lane.edge_id].push_back(&lane);
+  double added = 0.0;
+  while (added < ahead_m) {
+    const auto here = lanes_of.find(route.back());
+    if (here == lanes_of.end()) break;
+    const Vec2 out = end_direction(here->second.front()->centreline, false);
+    // The non-internal edges reachable from any lane of the last edge, through internal lanes.
+    std::string best;
+    double best_cos = -2.0;
+    const Lane* best_lane = nullptr;
+    for (const Lane* lane : here->second) {
+      std::vector<std::string> frontier = lane->successors;
+      for (int depth = 0; depth < 8 && !frontier.empty(); ++depth) {
+        std::vector<std::string> next;
+        for (const std::string& id : frontier) {
+          const auto index = map.lane_index(id);
+          if (!index) continue;
+          const Lane& candidate = map.lanes[*index];
+          if (candidate.internal) {
+            next.insert(next.end(), candidate.successors.begin(), candidate.successors.end());
+            continue;
+          }
+          if (!candidate.drivable || candidate.edge_id == route.back()) continue;
+          const double c = out.dot(end_direction(candidate.centreline, true));
+          if (c > best_cos || (c == best_cos && candidate.edge_id < best)) {
+            best_cos = c;
+            best = candidate.edge_id;
+            best_lane = &candidate;
+          }
+        }
+        frontier = std::move(next);
+      }
+    }
+    if (!best_lane || std::find(route.begin(), route.end(), best) != route.end()) break;  // a dead end, or a loop
+    route.push_back(best);
+    added += best_lane->length();
+  }
+  return route;
+}
+
 std::vector<std::string> route_from_positions(const RoadMap& map, const std::vector<Vec2>& positions) {
   std::vector<std::string> route;
   for (const Vec2& p : positions) {

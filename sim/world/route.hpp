@@ -46,4 +46,12 @@ RoutePath smooth_corners(const RoutePath& path, int passes = 2, double max_cut_m
 // consecutive repeats removed): a navigation route for logs, which carry positions, not routes.
 std::vector<std::string> route_from_positions(const RoadMap& map, const std::vector<Vec2>& positions);
 
+// `route` (edge ids) extended beyond its last edge until it is at least `ahead_m` longer, or no
+// edge follows: at each junction the straightest next edge (the one whose first lane leaves in
+// the direction closest to the direction the last edge ends in). What an ego that knows only
+// where it has been can assume; open-loop evaluation uses it so that no policy sees the logged
+// future. Unknown edge ids end the extension.
+std::vector<std::string> extend_route_straight(const RoadMap& map, std::vector<std::string> route,
+                                               double ahead_m);
+
 }  // namespace bevsim

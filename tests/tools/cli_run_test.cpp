@@ -94,4 +94,26 @@ TEST(CliRun, BadInputExitsTwoWithAMessage) {
   EXPECT_NE(bevsim::read_file(bad + ".4.log").find("run"), std::string::npos);
 }
 
+#ifdef BEVSIM_HAVE_GPT
+// The shipped model loads and drives (issue 13, item 5): on grid3 for 15 s it makes every
+// decision (none fails into braking) and gets well on its way, and run.json names the weights by
+// their content hash.
+TEST(CliRun, TheShippedModelDrivesAScenarioAndRunJsonNamesItsHash) {
+  const std::string out = tmp("shipped");
+  const std::string model = kRoot + "/agent/models/bevgpt-small.pt";
+  ASSERT_EQ(run_bevsim("run " + kRoot + "/scenarios/grid3/grid3.yaml --policy gpt:" + model + " --duration 15 --out " + out,
+                       out + ".log"),
+            0)
+      << bevsim::read_file(out + ".log");
+  const auto doc = nlohmann::json::parse(bevsim::read_file(out + "/results.json"));
+  const auto& s = doc["scenarios"][0];
+  EXPECT_EQ(s["status"], "ok");
+  EXPECT_EQ(s["ticks"], 150);
+  EXPECT_EQ(s["metrics"]["policy_failure_share@full"], 0.0);
+  EXPECT_GT(s["ego_distance_m"].get<double>(), 100.0);
+  const auto run = nlohmann::json::parse(bevsim::read_file(out + "/run.json"));
+  EXPECT_EQ(run["model_hash"], bevsim::file_hash(model));
+}
+#endif
+
 }  // namespace

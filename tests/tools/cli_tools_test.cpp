@@ -101,21 +101,28 @@ TEST(CliRecord, TwoWorkersWriteTheSameScenesAsOne) {
   EXPECT_FALSE(fs::exists(two + ".part-grid3-s1")) << "part files are removed after the merge";
 }
 
-// `record --resume` does not take a run recorded on another version of the scenario's network
-// for this one: it names the run and both hashes, and records nothing.
-TEST(CliRecord, ResumeRefusesARunRecordedOnAChangedNetwork) {
+// `record --resume` does not take a run recorded with other settings, or on another version of
+// the scenario's network, for this one: it names the run and both, and records nothing.
+TEST(CliRecord, ResumeRefusesARunRecordedWithOtherSettingsOrOnAChangedNetwork) {
   const std::string dir = tmp("changed-net");
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (const char* file : {"highway.yaml", "highway.net.xml", "vehicles.trips.xml"})
     fs::copy_file(kRoot + "/scenarios/highway/" + file, dir + "/" + file);
   const std::string db = dir + "/log.db";
-  const std::string args = " " + dir + "/highway.yaml --egos ego --min-scene-s 2 --duration 3 --out " + db;
+  const std::string base = " " + dir + "/highway.yaml --egos ego --min-scene-s 2 --out " + db;
+  const std::string args = base + " --duration 3";
   ASSERT_EQ(run_bevsim("record" + args, db + ".1.log"), 0) << bevsim::read_file(db + ".1.log");
   const auto size_before = fs::file_size(db);
   // Unchanged: nothing to do.
   ASSERT_EQ(run_bevsim("record" + args + " --resume", db + ".2.log"), 0) << bevsim::read_file(db + ".2.log");
   EXPECT_NE(bevsim::read_file(db + ".2.log").find("nothing to do"), std::string::npos);
+  // Other settings: refused too, naming the run and both settings.
+  EXPECT_EQ(run_bevsim("record" + base + " --resume --duration 4", db + ".4.log"), 2);
+  const std::string other = bevsim::read_file(db + ".4.log");
+  EXPECT_NE(other.find("holds highway seed 1 recorded with {\"duration_s\":3.0,\"egos\":\"ego\""), std::string::npos)
+      << other;
+  EXPECT_NE(other.find("but this record has {\"duration_s\":4.0"), std::string::npos) << other;
   // The same network file with one more comment line hashes differently.
   std::ofstream(dir + "/highway.net.xml", std::ios::app) << "<!-- edited -->\n";
   EXPECT_EQ(run_bevsim("record" + args + " --resume", db + ".3.log"), 2);
@@ -175,9 +182,9 @@ TEST(CliRender, WritesFramesAndAVideo) {
 // Open-loop metrics of one policy on the recorded queue: every horizon, finite, growing with the
 // horizon, ADR (to the polyline) never above ADE (to the point), and the same decisions for
 // every policy.
-nlohmann::json eval_open(const std::string& policy, const std::string& out) {
+nlohmann::json eval_open(const std::string& policy, const std::string& out, const std::string& extra = "") {
   const int rc = run_bevsim("eval-open --policy " + policy + " --data " + recorded_log() +
-                                " --split all --stride 20 --out " + out,
+                                " --split all --stride 20 --out " + out + extra,
                             out + ".log");
   EXPECT_EQ(rc, 0) << bevsim::read_file(out + ".log");
   const auto doc = nlohmann::json::parse(bevsim::read_file(out + "/results.json"));
@@ -224,12 +231,44 @@ TEST(CliEvalOpen, EveryPolicyGetsEveryHorizonOnTheSameDecisions) {
   EXPECT_EQ(gpt["summary"]["decisions"], cv["summary"]["decisions"]);
   EXPECT_NE(gpt["summary"]["metrics"], cm) << "the model's own decisions, not a copy of cv's";
 #endif
-  // The same decisions: each policy scored the same scenes with the same number of decisions.
-  ASSERT_EQ(idm["scenarios"].size(), cv["scenarios"].size());
-  for (std::size_t i = 0; i < cv["scenarios"].size(); ++i) {
-    EXPECT_EQ(idm["scenarios"][i]["name"], cv["scenarios"][i]["name"]);
-    EXPECT_EQ(idm["scenarios"][i]["ticks"], cv["scenarios"][i]["ticks"]);
+  // The same decisions: each policy scored the same scenes with the same number of decisions
+  // (the GPT, K = 8, reads the last 8 of the same 16 frames of history).
+  std::vector<nlohmann::json> others = {idm};
+#ifdef BEVSIM_HAVE_GPT
+  others.push_back(gpt);
+#endif
+  for (const auto& other : others) {
+    ASSERT_EQ(other["scenarios"].size(), cv["scenarios"].size()) << other["policy"];
+    for (std::size_t i = 0; i < cv["scenarios"].size(); ++i) {
+      EXPECT_EQ(other["scenarios"][i]["name"], cv["scenarios"][i]["name"]) << other["policy"];
+      EXPECT_EQ(other["scenarios"][i]["ticks"], cv["scenarios"][i]["ticks"]) << other["policy"];
+    }
+    EXPECT_EQ(other["summary"]["context"], 16);
   }
+}
+
+// --max-samples takes a seeded sample across all scenes, not the first decisions in scene order.
+TEST(CliEvalOpen, MaxSamplesIsASeededSampleAcrossScenes) {
+  const auto all = eval_open("cv", tmp("sample-all"));
+  const long decisions = all["summary"]["decisions"].get<long>();
+  const long n = decisions / 4;
+  ASSERT_GT(n, 10);
+  const auto a = eval_open("cv", tmp("sample-a"), " --max-samples " + std::to_string(n) + " --seed 1");
+  const auto again = eval_open("cv", tmp("sample-again"), " --max-samples " + std::to_string(n) + " --seed 1");
+  const auto b = eval_open("cv", tmp("sample-b"), " --max-samples " + std::to_string(n) + " --seed 2");
+  EXPECT_EQ(a["summary"]["decisions"], n);
+  EXPECT_EQ(a, again) << "the same seed, the same sample";
+  EXPECT_NE(a["scenarios"], b["scenarios"]) << "another seed, another sample";
+  // The first n decisions in scene order would cover about a quarter of the scenes; a sample
+  // across them covers far more.
+  long first_n_scenes = 0, covered = 0;
+  for (const auto& s : all["scenarios"]) {
+    if (covered >= n) break;
+    covered += s["ticks"].get<long>();
+    ++first_n_scenes;
+  }
+  EXPECT_GT(a["scenarios"].size(), static_cast<std::size_t>(first_n_scenes) * 2)
+      << "sampled " << a["scenarios"].size() << " scenes; the first " << n << " decisions lie in " << first_n_scenes;
 }
 
 #ifdef BEVSIM_HAVE_GPT

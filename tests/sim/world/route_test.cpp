@@ -275,6 +275,34 @@ TEST(RouteFromPositions, RemovesOnlyConsecutiveRepeats) {
 
 // The path of the map above from E0_0's start: E0 (13.89 m/s) to s = 100, the junction
 // (8 m/s) to 110, E1 (20 m/s) on.
+// A junction with three ways on from N0 (heading +x): left (L), straight (S) and right (R),
+// through internal lanes; S continues into S2, which ends.
+RoadMap three_way_map() {
+  RoadMap map;
+  map.lanes.push_back(make_lane("N0_0", "N0", {{0.0, 0.0}, {100.0, 0.0}}, kE0Limit, {":J_0_0", ":J_1_0", ":J_2_0"}));
+  map.lanes.push_back(make_lane(":J_0_0", ":J", {{100.0, 0.0}, {105.0, 5.0}}, kJunctionLimit, {"L_0"}));
+  map.lanes.push_back(make_lane(":J_1_0", ":J", {{100.0, 0.0}, {110.0, 0.0}}, kJunctionLimit, {"S_0"}));
+  map.lanes.push_back(make_lane(":J_2_0", ":J", {{100.0, 0.0}, {105.0, -5.0}}, kJunctionLimit, {"R_0"}));
+  map.lanes.push_back(make_lane("L_0", "L", {{105.0, 5.0}, {105.0, 100.0}}, kE0Limit));
+  map.lanes.push_back(make_lane("S_0", "S", {{110.0, 0.0}, {160.0, 1.0}}, kE0Limit, {"S2_0"}));
+  map.lanes.push_back(make_lane("S2_0", "S2", {{160.0, 1.0}, {260.0, 3.0}}, kE0Limit));
+  map.lanes.push_back(make_lane("R_0", "R", {{105.0, -5.0}, {105.0, -100.0}}, kE0Limit));
+  map.finalize();
+  return map;
+}
+
+TEST(ExtendRouteStraight, TakesTheStraightestWayOnUntilFarEnoughOrTheEnd) {
+  const RoadMap map = three_way_map();
+  EXPECT_EQ(extend_route_straight(map, {"N0"}, 30.0), (std::vector<std::string>{"N0", "S"}));
+  EXPECT_EQ(extend_route_straight(map, {"N0"}, 60.0), (std::vector<std::string>{"N0", "S", "S2"}));
+  EXPECT_EQ(extend_route_straight(map, {"N0"}, 1000.0), (std::vector<std::string>{"N0", "S", "S2"}))
+      << "S2 is a dead end";
+  EXPECT_EQ(extend_route_straight(map, {"N0"}, 0.0), (std::vector<std::string>{"N0"}));
+  EXPECT_EQ(extend_route_straight(map, {"L"}, 100.0), (std::vector<std::string>{"L"})) << "nothing follows L";
+  EXPECT_TRUE(extend_route_straight(map, {}, 100.0).empty());
+  EXPECT_EQ(extend_route_straight(map, {"nope"}, 100.0), (std::vector<std::string>{"nope"}));
+}
+
 TEST(SpeedLimitAhead, BrakesForALowerLimitAheadAtTheGivenDecel) {
   const RoutePath path = build_route_path(two_edge_map(), {"E0", "E1"}, Pose{0.0, -1.6, 0.0});
   const double decel = 2.0;
