@@ -50,7 +50,7 @@ class Reader {
 }  // namespace
 
 CheckpointFile read_checkpoint_file(const std::string& path) {
-  const std::string bytes = read_file(path);
+  const std::string bytes = read_regular_file(path, "checkpoint");
   Reader r(bytes, path);
   if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
     throw Error(path + ": not a bevsim GPT checkpoint (bad magic number)");

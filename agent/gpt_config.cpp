@@ -316,7 +316,7 @@ GptConfig parse_gpt_config_yaml(const std::string& yaml, const std::string& sour
 }
 
 GptConfig load_gpt_config(const std::string& path) {
-  return parse_gpt_config_yaml(read_file(path), path);
+  return parse_gpt_config_yaml(read_regular_file(path, "model config"), path);
 }
 
 std::string gpt_config_to_json(const GptConfig& config) {

@@ -173,6 +173,13 @@ int eval_command(const EvalArgs& args) {
     throw Error("--context: " + std::to_string(args.context) + " is shorter than the model's K = " +
                 std::to_string(model_k) + "; every policy is scored on the decisions that --context allows, so give "
                 "--context " + std::to_string(model_k) + " or more");
+  {
+    std::vector<NamedPath> files = {{"--out's results.json", args.out + "/results.json", true},
+                                    {"--out's run.json", args.out + "/run.json", true}};
+    if (args.policy.rfind("gpt:", 0) == 0) files.push_back({"the model", args.policy.substr(4)});
+    for (const std::string& log : split_commas(args.data)) files.push_back({"--data", log});
+    check_distinct_files(files);
+  }
   prepare_output_dir(args.out, "--out");
   agent::DatasetConfig config;
   config.context_steps = args.context;

@@ -227,6 +227,10 @@ nlohmann::json summarize(const nlohmann::json& scenes) {
 int predict_command(const PredictArgs& args) {
   const Suite suite = load_suite(args.input);
   check_output_names(args.out, suite);
+  std::vector<NamedPath> files = suite_inputs(suite);
+  files.push_back({"--model", args.model});
+  files.push_back({"--out's prediction.json", args.out + "/prediction.json", true});
+  check_distinct_files(files);
   prepare_output_dir(args.out, "--out");
   std::error_code ec;
   fs::create_directories(path_inside(args.out, "strips"), ec);

@@ -69,6 +69,11 @@ int report_command(const ReportArgs& args) {
   options.draw_maps = !args.no_map;
   const std::vector<std::string> mismatch =
       check_same_scenarios(args.results, args.allow_different_scenarios);
+  std::vector<NamedPath> files;
+  for (const char* name : {"summary.csv", "scenarios.csv", "report.json", "report.md", "index.html"})
+    files.push_back({std::string("--out's ") + name, options.out_dir + "/" + name, true});
+  for (const std::string& input : args.results) files.push_back({"an input", input});
+  check_distinct_files(files);
   prepare_output_dir(options.out_dir, "--out");
   const ReportSummary summary = write_report(args.results, options);
   for (const std::string& note : mismatch) std::printf("note: %s\n", note.c_str());

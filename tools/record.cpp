@@ -1,7 +1,6 @@
 #include "tools/record.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <vector>
 
@@ -79,19 +78,10 @@ int remove_stale_parts(const std::string& out) {
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (name.rfind(prefix, 0) != 0) continue;
-    // A folder is this version's, tagged with its owner; a plain file is an older version's part
-    // only when it is a SQLite database (or its -wal/-shm), never any file that matches the name.
+    // Only a part folder of this version's, tagged with its owner (host and pid) whose process is
+    // gone: a plain file that matches the name is the user's, whatever it holds, and stays.
     std::error_code kind;
-    if (it->is_directory(kind)) {
-      if (!stale_scratch(name.substr(prefix.size()))) continue;
-    } else {
-      const bool side_file = name.size() > 4 && (name.compare(name.size() - 4, 4, "-wal") == 0 ||
-                                                  name.compare(name.size() - 4, 4, "-shm") == 0);
-      std::string head(16, '\0');
-      std::ifstream in(it->path(), std::ios::binary);
-      if (!in.read(head.data(), 16)) head.clear();
-      if (!side_file && head != std::string("SQLite format 3\0", 16)) continue;
-    }
+    if (!it->is_directory(kind) || !stale_scratch(name.substr(prefix.size()))) continue;
     stale.push_back(it->path());
   }
   int removed = 0;

@@ -38,8 +38,8 @@ std::map<std::pair<std::string, std::int64_t>, std::string> recorded_runs(const 
 std::string part_folder(const std::string& out);
 
 // Removes what killed `record` processes left next to `out`: part folders `<out>.part-<host>-<pid>`
-// whose process is dead (on this host), and part files `<out>.part-<name>-s<seed>[-wal|-shm]` of
-// bevsim versions before part folders. Returns how many it removed.
+// whose process is dead (on this host). Plain files that match `<out>.part-*` are left alone:
+// they may be anybody's. Returns how many it removed.
 int remove_stale_parts(const std::string& out);
 
 }  // namespace bevsim::tools

@@ -67,6 +67,14 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
+std::string read_regular_file(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_directory(path, ec) &&
+      !std::filesystem::is_regular_file(path, ec))
+    throw Error(path + ": " + what + " is not a regular file (a FIFO, device or socket)");
+  return read_file(path);
+}
+
 std::string file_name_problem(const std::string& name) {
   constexpr std::size_t kMaxLength = 128;
   if (name.empty()) return "must not be empty";

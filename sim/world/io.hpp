@@ -14,6 +14,9 @@ void write_file_atomic(const std::string& path, const std::string& contents);
 // Reads a whole file. Throws bevsim::Error naming the path when it is missing, a folder, or
 // cannot be read.
 std::string read_file(const std::string& path);
+// The same for a file that must be a regular one (a checkpoint, a model config): a FIFO or a
+// device is refused, "<path>: <what> is not a regular file", instead of blocking on it.
+std::string read_regular_file(const std::string& path, const std::string& what);
 
 // ---- output paths built from input -----------------------------------------------------------
 

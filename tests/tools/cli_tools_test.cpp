@@ -133,6 +133,24 @@ TEST(CliRecord, ResumeRefusesARunRecordedWithOtherSettingsOrOnAChangedNetwork) {
   EXPECT_EQ(fs::file_size(db), size_before);
 }
 
+// record cleans up only its own part folders of dead processes: files that happen to match
+// `<out>.part-*` are the user's, even a SQLite database, and stay.
+TEST(CliRecord, LeavesTheUsersFilesThatLookLikePartLogs) {
+  const std::string dir = tmp("part-names");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string db = dir + "/log.db";
+  std::ofstream(db + ".part-notes-wal") << "my notes\n";
+  std::ofstream(db + ".part-1") << std::string("SQLite format 3\0", 16) << "not really";
+  ASSERT_EQ(run_bevsim("record " + kRoot + "/scenarios/highway/highway.yaml --egos ego --min-scene-s 2 --duration 3 --out " + db,
+                       db + ".log"),
+            0)
+      << bevsim::read_file(db + ".log");
+  EXPECT_EQ(bevsim::read_file(db + ".part-notes-wal"), "my notes\n");
+  EXPECT_TRUE(fs::exists(db + ".part-1"));
+  EXPECT_EQ(bevsim::read_file(db + ".log").find("removed"), std::string::npos) << bevsim::read_file(db + ".log");
+}
+
 TEST(CliRender, WritesFramesAndAVideo) {
   const std::string out = tmp("render");
   fs::remove_all(out);
