@@ -174,8 +174,7 @@ int eval_command(const EvalArgs& args) {
                 std::to_string(model_k) + "; every policy is scored on the decisions that --context allows, so give "
                 "--context " + std::to_string(model_k) + " or more");
   {
-    std::vector<NamedPath> files = {{"--out's results.json", args.out + "/results.json", true},
-                                    {"--out's run.json", args.out + "/run.json", true}};
+    std::vector<NamedPath> files = run_output_files(args.out);
     if (args.policy.rfind("gpt:", 0) == 0) files.push_back({"the model", args.policy.substr(4)});
     for (const std::string& log : split_commas(args.data)) files.push_back({"--data", log});
     check_distinct_files(files);

@@ -77,9 +77,8 @@ int regress_command(const RegressArgs& args) {
   // Everything that can be refused is refused before the suite runs; no output may be an input.
   std::vector<NamedPath> files = {{"--baseline", args.baseline, args.update_baseline},
                                   {"--junit", args.junit, true},
-                                  {"--out's results.json", args.out + "/results.json", true},
-                                  {"--out's run.json", args.out + "/run.json", true},
                                   {"--tolerance", args.tolerance}};
+  for (const NamedPath& output : run_output_files(args.out)) files.push_back(output);
   for (const NamedPath& input : suite_inputs(suite)) files.push_back(input);
   check_distinct_files(files);
   nlohmann::json baseline;

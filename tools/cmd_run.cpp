@@ -30,13 +30,13 @@ struct RunArgs {
 
 int run_command(const RunArgs& args) {
   const auto wall_start = std::chrono::steady_clock::now();
-  check_distinct_files({{"the input", args.input},
-                        {"--out's results.json", args.out + "/results.json", true},
-                        {"--out's run.json", args.out + "/run.json", true}});
+  // The input is checked before it is parsed, and then every file of its scenarios.
+  std::vector<NamedPath> files = run_output_files(args.out);
+  files.push_back({"the input", args.input});
+  check_distinct_files(files);
   Suite suite = load_suite(args.input);
-  std::vector<NamedPath> files = suite_inputs(suite);
-  files.push_back({"--out's results.json", args.out + "/results.json", true});
-  files.push_back({"--out's run.json", args.out + "/run.json", true});
+  files = run_output_files(args.out);
+  for (const NamedPath& input : suite_inputs(suite)) files.push_back(input);
   check_distinct_files(files);
   check_suite_checks(suite);
   check_policy_options(args.policy, args.decide_every);

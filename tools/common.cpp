@@ -156,6 +156,10 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const std::str
   return failed;
 }
 
+std::vector<NamedPath> run_output_files(const std::string& dir) {
+  return {{"--out's results.json", dir + "/results.json", true}, {"--out's run.json", dir + "/run.json", true}};
+}
+
 std::vector<NamedPath> suite_inputs(const Suite& suite) {
   std::vector<NamedPath> files = {{"the suite", suite.file}};
   for (const SuiteItem& item : suite.items) {

@@ -51,6 +51,10 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const std::str
                       const std::string& command, const std::string& policy_spec,
                       std::chrono::steady_clock::time_point wall_start);
 
+// DIR/results.json and DIR/run.json, the outputs of write_run_outputs and eval-open, for
+// check_distinct_files.
+std::vector<NamedPath> run_output_files(const std::string& dir);
+
 // The files a suite reads (its own file, and each scenario's YAML, network, routes and additional
 // files), for check_distinct_files against a command's outputs.
 std::vector<NamedPath> suite_inputs(const Suite& suite);

@@ -255,8 +255,7 @@ nlohmann::json read_json_file(const std::string& path, const std::string& what) 
   if (std::filesystem::is_directory(path, ec))
     throw Error(path + ": " + what + " is a folder, not a JSON file");
   // A FIFO would block the read, a device (/dev/zero) never end it.
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": " + what + " is not a regular file");
-  const std::string text = read_file(path);
+  const std::string text = read_regular_file(path, what);
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
