@@ -13,6 +13,9 @@
 #include <sstream>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/mark.h>
+#include <yaml-cpp/parser.h>
 
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
@@ -30,13 +33,49 @@ namespace {
 // reader of the document would then walk.
 constexpr std::size_t kMaxYamlNodes = 100000;
 
+// Records where each document starts and ignores the rest of the events.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  int last_line = 0;
+  void OnDocumentStart(const YAML::Mark& mark) override { last_line = mark.line + 1; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// The line where a second YAML document starts, or 0 when the file holds one (or the rest does
+// not parse). Parses at most two documents: yaml-cpp 0.7's LoadAll never ends on some broken
+// input (a lone `,` after a document makes it add empty documents forever; fixed upstream in
+// jbeder/yaml-cpp#1319), so the count stops at the second.
+int second_document_line(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  try {
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    if (!parser.HandleNextDocument(starts)) return 0;
+    if (!parser.HandleNextDocument(starts)) return 0;
+    return starts.last_line;
+  } catch (const YAML::Exception&) {
+    return 0;
+  }
+}
+
 // Walks every mapping of a document: yaml-cpp keeps one of two equal keys without a word, and
 // would fail later with "bad conversion" (and no file) on a key that is a list or a mapping.
 void check_keys(const std::string& path, const YAML::Node& node, const std::string& where,
                 std::size_t& walked) {
   if (++walked > kMaxYamlNodes)
-    throw Error(path + ":" + std::to_string(yaml_line(node)) + ": " + (where.empty() ? "(file)" : where) +
-                ": more than " + std::to_string(kMaxYamlNodes) +
+    throw Error(path + ":" + std::to_string(yaml_line(node)) + ": " +
+                (where.empty() ? "(file)" : where) + ": more than " +
+                std::to_string(kMaxYamlNodes) +
                 " YAML nodes once aliases are expanded; is it an alias bomb?");
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i)
@@ -76,7 +115,8 @@ YAML::Node load_yaml_file(const std::string& path) {
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::DeepRecursion& e) {
-    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": (syntax): nested " + std::to_string(e.depth()) +
+    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": (syntax): nested " +
+                std::to_string(e.depth()) +
                 " levels deep, past yaml-cpp's limit; a bevsim file needs a few");
   } catch (const YAML::ParserException& e) {
     throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": (syntax): " + e.msg);
@@ -85,12 +125,10 @@ YAML::Node load_yaml_file(const std::string& path) {
   }
   if (!root.IsDefined() || root.IsNull()) throw Error(path + ":1: (file): empty document");
   // LoadFile reads the first document only; the rest of a multi-document file would be ignored.
-  try {
-    if (const std::vector<YAML::Node> all = YAML::LoadAllFromFile(path); all.size() > 1)
-      throw Error(path + ":" + std::to_string(yaml_line(all[1])) + ": (file): holds " + std::to_string(all.size()) +
-                  " YAML documents (`---`); a bevsim file holds one");
-  } catch (const YAML::Exception&) {
-  }
+  if (const int second = second_document_line(path); second > 0)
+    throw Error(path + ":" + std::to_string(second) +
+                ": (file): holds more than one YAML document (a `---`, or text after the end of "
+                "the first); a bevsim file holds one");
   std::size_t walked = 0;
   check_keys(path, root, "", walked);
   return root;

@@ -1038,8 +1038,15 @@ std::vector<Case> cases() {
       {"YamlTwoDocuments",
        run + "{dir}/s.yaml",
        2,
-       {"{dir}/s.yaml:8: (file): holds 2 YAML documents"},
+       {"{dir}/s.yaml:7: (file): holds more than one YAML document"},
        {{"s.yaml", scenario("name: s", "---\nname: other\n")}}},
+      // An indented mapping, then a `,` where the mapping ends: yaml-cpp 0.7's LoadAll never
+      // returns on this (it adds empty documents until memory runs out).
+      {"YamlStrayCommaAfterTheDocument",
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:2: (file): holds more than one YAML document"},
+       {{"s.yaml", "  name: s\n,\n"}}},
       {"YamlTooDeep",
        run + "{dir}/s.yaml",
        2,

@@ -1,0 +1,2 @@
+  "OR@*": {abs: 0}
+,  "progress@*": {abs: 2.0}
