@@ -278,7 +278,8 @@ GptConfig parse_gpt_config_yaml(const std::string& yaml, const std::string& sour
   } catch (const YAML::Exception& e) {
     throw Error(at_line(source, e.mark) + "model config: " + e.msg);
   }
-  if (root.IsNull()) return GptConfig::preset("small");
+  if (!root.IsDefined() || root.IsNull())
+    throw Error(source + ":1: model config: empty document; give `preset:` and the fields to change");
   if (!root.IsMap()) throw Error(at_line(source, root.Mark()) + "model config: expected a mapping");
 
   GptConfig config = GptConfig::preset("small");

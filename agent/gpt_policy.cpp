@@ -51,9 +51,19 @@ Decision GptPolicy::decide(const PolicyInput& input) {
   Decision decision;
   const Frame& now = input.history->back();
   rasterizer_->full(now, now.ego.pose, bev_);  // into bev_'s buffer, kept from the last call
+  // The model takes a_{t-1} exactly when it holds an earlier step. A decision that failed after
+  // the model took its step (waypoints that are not finite) still moves last_ego_ on, so that
+  // the next tick reports its own cause, not "last_motion is null".
+  const bool has_past = model_.cached_steps() > 0 && last_ego_;
   std::array<float, kGptMotionDim> motion{};
-  if (last_ego_) motion = ego_motion(*last_ego_, now.ego);
-  const auto waypoints = model_.decide(bev_.data.data(), last_ego_ ? motion.data() : nullptr);
+  if (has_past) motion = ego_motion(*last_ego_, now.ego);
+  std::array<float, 2 * kGptWaypoints> waypoints;
+  try {
+    waypoints = model_.decide(bev_.data.data(), has_past ? motion.data() : nullptr);
+  } catch (...) {
+    last_ego_ = now.ego;
+    throw;
+  }
   last_ego_ = now.ego;
   decision.waypoints_ego = fit_waypoints_cubic(waypoints, now.ego.speed);
   decision.valid = true;

@@ -69,7 +69,7 @@ bevsim_test(agent/prediction_test LIBS bevsim_agent_plain bevsim_test_scenes)
 if(TARGET bevsim_agent_gpt)
   bevsim_test(agent/gpt_test LIBS bevsim_agent_gpt)
   bevsim_test(agent/gpt_paper_test LIBS bevsim_agent_gpt)
-  bevsim_test(agent/gpt_policy_test LIBS bevsim_agent_gpt)
+  bevsim_test(agent/gpt_policy_test LIBS bevsim_agent_gpt bevsim_test_scenes)
 endif()
 
 foreach(name cli_run_test cli_tools_test closed_loop_cli_test faults_test mpi_cli_test paper4_cli_test regress_test

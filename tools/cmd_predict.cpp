@@ -4,8 +4,10 @@
 // step is scored against the simulated BEV next to two baselines on the same frames: copy-last
 // (the t0 dynamics held still) and constant velocity (the actors of t0 moved at their own
 // velocity and re-rasterized). Outputs: DIR/prediction.json, a PNG strip per scene in
-// DIR/strips/, and with --video an MP4 per scene in DIR/videos/.
+// DIR/strips/, and with --video an MP4 per scene in DIR/videos/. They are made in a scratch folder
+// next to DIR and replace an earlier run's whole at the end (publish).
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -25,6 +27,7 @@
 #include "sim/world/scenario.hpp"
 #include "tools/command.hpp"
 #include "tools/common.hpp"
+#include "tools/workers.hpp"
 
 namespace bevsim::tools {
 namespace {
@@ -100,7 +103,9 @@ struct SceneOutcome {
 
 class Predictor {
  public:
-  Predictor(const PredictArgs& args, agent::GptModel& model) : args_(args), model_(model) {}
+  // Pictures go to `scratch` (strips/, videos/), moved into --out by publish() when all is done.
+  Predictor(const PredictArgs& args, agent::GptModel& model, std::string scratch)
+      : args_(args), model_(model), scratch_(std::move(scratch)) {}
 
   SceneOutcome scene(const ReferenceRun& run, BevRasterizer& raster, std::size_t t0, double dt,
                      const std::string& stem) {
@@ -134,8 +139,7 @@ class Predictor {
     SceneOutcome outcome;
     std::vector<cv::Mat> strip_rows[3];  // gt, model, cv
     cv::VideoWriter video;
-    const std::string video_path = path_inside(args_.out, "videos/" + stem + ".mp4");
-    const std::string video_tmp = path_inside(args_.out, "videos/." + stem + ".tmp.mp4");
+    const std::string video_path = path_inside(scratch_, "videos/" + stem + ".mp4");
     for (int h = 1; h <= steps; ++h) {
       const Actor& ego = rollout.ego[static_cast<std::size_t>(h - 1)];
       Frame truth_frame = run.frames[t0 + h];
@@ -176,18 +180,13 @@ class Predictor {
         cv::Mat side;
         cv::hconcat(std::vector<cv::Mat>{gt, pr, cvp}, side);
         if (!video.isOpened()) {
-          video.open(video_tmp, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 1.0 / dt, side.size());
+          video.open(video_path, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 1.0 / dt, side.size());
           if (!video.isOpened()) throw Error(video_path + ": cannot open an mp4v video writer");
         }
         video.write(side);
       }
     }
-    if (video.isOpened()) {
-      video.release();
-      std::error_code ec;
-      fs::rename(video_tmp, video_path, ec);
-      if (ec) throw Error(video_path + ": cannot rename the video into place: " + ec.message());
-    }
+    if (video.isOpened()) video.release();
     if (!strip_rows[0].empty()) {
       std::vector<cv::Mat> rows;
       for (auto& r : strip_rows) {
@@ -197,7 +196,7 @@ class Predictor {
       }
       cv::Mat strip;
       cv::vconcat(rows, strip);
-      write_png(path_inside(args_.out, "strips/" + stem + ".png"), strip);
+      write_png(path_inside(scratch_, "strips/" + stem + ".png"), strip);
     }
     return outcome;
   }
@@ -205,6 +204,38 @@ class Predictor {
  private:
   const PredictArgs& args_;
   agent::GptModel& model_;
+  const std::string scratch_;
+};
+
+// Puts this run's prediction.json, strips/ and videos/ into --out in place of an earlier run's:
+// the folders are swapped by rename, then prediction.json, with SIGINT, SIGTERM and SIGHUP held
+// off meanwhile, so that a killed predict leaves the earlier prediction whole with its own
+// pictures (a SIGKILL can still land between two renames).
+void publish(const std::string& scratch, const std::string& out, const std::string& json) {
+  write_file_atomic(scratch + "/prediction.json", json);
+  sigset_t held, before;
+  sigemptyset(&held);
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&held, s);
+  sigprocmask(SIG_BLOCK, &held, &before);
+  std::error_code ec;
+  for (const char* folder : {"strips", "videos"}) {
+    const fs::path mine = fs::path(scratch) / folder, theirs = fs::path(out) / folder;
+    if (fs::exists(theirs, ec)) fs::rename(theirs, fs::path(scratch) / (std::string(folder) + ".old"), ec);
+    if (!ec && fs::exists(mine)) fs::rename(mine, theirs, ec);
+    if (ec) break;
+  }
+  if (!ec) fs::rename(fs::path(scratch) / "prediction.json", fs::path(out) / "prediction.json", ec);
+  sigprocmask(SIG_SETMASK, &before, nullptr);
+  if (ec) throw Error(out + ": cannot move the prediction into place: " + ec.message());
+}
+
+// Removes a folder when it goes out of scope, however the command ends.
+struct ScratchFolder {
+  std::string path;
+  ~ScratchFolder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
 };
 
 // The mean of every key over the scenes, per method.
@@ -225,29 +256,32 @@ nlohmann::json summarize(const nlohmann::json& scenes) {
 }
 
 int predict_command(const PredictArgs& args) {
-  const Suite suite = load_suite(args.input);
+  Suite suite = load_suite(args.input);
+  override_seed(suite, args.seed);
   check_output_names(args.out, suite);
   std::vector<NamedPath> files = suite_inputs(suite);
   files.push_back({"--model", args.model});
   files.push_back({"--out's prediction.json", args.out + "/prediction.json", true});
   check_distinct_files(files);
   prepare_output_dir(args.out, "--out");
-  std::error_code ec;
-  fs::create_directories(path_inside(args.out, "strips"), ec);
-  if (args.video) fs::create_directories(path_inside(args.out, "videos"), ec);
+  remove_stale_parts(args.out);
+  const std::string scratch = part_folder(args.out);
+  const ScratchFolder removed_at_exit{scratch};
+  prepare_output_dir(scratch + "/strips", "--out");
+  if (args.video) prepare_output_dir(scratch + "/videos", "--out");
 
   agent::GptRuntime runtime;
   runtime.device = args.device;
   agent::GptModel model = agent::GptModel::load(args.model, runtime);
   const int K = model.config().context_steps;
-  Predictor predictor(args, model);
+  Predictor predictor(args, model, scratch);
 
   nlohmann::json scenes = nlohmann::json::array();
   const auto start = std::chrono::steady_clock::now();
   int failed = 0;
   for (std::size_t i = 0; i < suite.items.size(); ++i) {
     const SuiteItem& item = suite.items[i];
-    const int seed = args.seed >= 0 ? args.seed : item.seed;
+    const int seed = item.seed;
     RunOptions options;
     options.duration_s = args.duration_s;
     try {
@@ -297,7 +331,7 @@ int predict_command(const PredictArgs& args) {
                         {"scenes", scenes},
                         {"summary", summarize(scenes)}};
   const std::string out = path_inside(args.out, "prediction.json");
-  write_file_atomic(out, dump_json(doc));
+  publish(scratch, args.out, dump_json(doc));
   std::fprintf(stderr, "predict: %zu scene(s) from %zu run(s), %d failed; wrote %s\n", scenes.size(),
                suite.items.size(), failed, out.c_str());
   return failed > 0 || scenes.empty() ? 2 : 0;

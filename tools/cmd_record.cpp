@@ -28,7 +28,9 @@ struct RecordArgs {
 const char* const kRecordFooter =
     "A log holds each (scenario, seed) run once: record refuses a suite whose runs are partly in\n"
     "--out already (a second copy would duplicate every scene), and --resume records only the\n"
-    "missing ones, e.g. after a record was killed. Runs are committed whole, in suite order, as\n"
+    "missing ones, e.g. after a record was killed. It refuses a run recorded with another\n"
+    "duration, --egos or --min-scene-s, or before the scenario's YAML, routes, additional or\n"
+    "network file changed. Runs are committed whole, in suite order, as\n"
     "they finish; a killed record keeps the runs it committed. SIGINT or SIGTERM stops at once and\n"
     "leaves no part files. Each run is recorded by a worker process into a part log\n"
     "(<out>.part-<host>-<pid>/), appended to --out and removed; part folders of killed records are\n"
@@ -39,6 +41,29 @@ std::string join_first(const std::vector<std::string>& items, std::size_t most) 
   for (std::size_t i = 0; i < items.size() && i < most; ++i) out += (i ? ", " : "") + items[i];
   if (items.size() > most) out += ", ... (" + std::to_string(items.size() - most) + " more)";
   return out;
+}
+
+// Throws when a run that --out holds was recorded with other settings than `now` (stored: the
+// JSON of the log's meta table, empty for a log from before settings were kept).
+void check_recorded_settings(const std::string& out, const SuiteItem& item, const std::string& stored,
+                             const nlohmann::json& now) {
+  if (stored.empty()) return;
+  const std::string run = "--out: " + out + " holds " + item.scenario.name + " seed " + std::to_string(item.seed);
+  const nlohmann::json then = nlohmann::json::parse(stored, nullptr, false);
+  if (!then.is_object())
+    throw Error(run + " with settings that do not parse (" + stored + "); record into another --out");
+  if (!then.contains("scenario_files_hash"))
+    throw Error(run + ", recorded by an older bevsim that kept no hash of the scenario's files, so a "
+                "resume cannot tell whether they changed; record into another --out");
+  if (then.at("scenario_files_hash") != now.at("scenario_files_hash"))
+    throw Error(run + ", recorded before its scenario file, routes or additional files changed (" +
+                item.scenario.file + "); record the changed scenario into another --out");
+  for (const char* key : {"duration_s", "egos", "min_scene_s"})
+    if (!then.contains(key) || then.at(key) != now.at(key))
+      throw Error(run + " recorded with " + key + " " + (then.contains(key) ? then.at(key).dump() : "unset") +
+                  ", but this record has " + now.at(key).dump() +
+                  " (--duration or the scenario's duration_s, --egos, --min-scene-s); give the same settings, or "
+                  "another --out");
 }
 
 int record_command(const RecordArgs& args) {
@@ -59,8 +84,20 @@ int record_command(const RecordArgs& args) {
   LogWriter writer = LogWriter::open(args.out);  // a file that is not a log fails here
   const auto recorded = recorded_runs(args.out);
   // The settings each run is recorded with, kept in the log's meta table: a resumed record must
-  // not add runs of another duration or ego choice to the ones it completes.
-  const nlohmann::json settings = {{"duration_s", args.duration_s}, {"egos", args.egos}, {"min_scene_s", args.min_scene_s}};
+  // not add runs of another duration or ego choice to the ones it completes. They are the values
+  // in effect (the scenario's own duration unless --duration), and the content of the scenario's
+  // own files, so that an edited YAML or routes file is a changed run too (the network is checked
+  // against the run table).
+  auto settings_of = [&](const SuiteItem& item) {
+    const Scenario& s = item.scenario;
+    std::string hashes = file_hash(s.file);
+    for (const std::string& f : s.routes) hashes += file_hash(f);
+    for (const std::string& f : s.additional) hashes += file_hash(f);
+    return nlohmann::json{{"duration_s", s.duration_s},
+                          {"egos", args.egos},
+                          {"min_scene_s", args.min_scene_s},
+                          {"scenario_files_hash", fnv1a_hex(hashes)}};
+  };
   auto settings_key = [](const SuiteItem& item) {
     return "record:" + item.scenario.name + ":" + std::to_string(item.seed);
   };
@@ -78,11 +115,7 @@ int record_command(const RecordArgs& args) {
         throw Error("--out: " + args.out + " holds " + item.scenario.name + " seed " + std::to_string(item.seed) +
                     " recorded on a network with content hash " + run->second + ", but " + item.scenario.network +
                     " now hashes " + hash + "; record the changed scenario into another --out");
-      const std::string stored = reader->meta(settings_key(item));
-      if (!stored.empty() && stored != settings.dump())
-        throw Error("--out: " + args.out + " holds " + item.scenario.name + " seed " + std::to_string(item.seed) +
-                    " recorded with " + stored + ", but this record has " + settings.dump() +
-                    " (--duration, --egos, --min-scene-s); give the same settings, or another --out");
+      check_recorded_settings(args.out, item, reader->meta(settings_key(item)), settings_of(item));
       present.push_back(item.scenario.name + " seed " + std::to_string(item.seed));
     } else {
       todo.push_back(item);
@@ -123,7 +156,7 @@ int record_command(const RecordArgs& args) {
       const std::string part = part_of(todo[appended]);
       if (r.status == "ok") {
         writer.append_log(part);
-        writer.set_meta(settings_key(todo[appended]), settings.dump());
+        writer.set_meta(settings_key(todo[appended]), settings_of(todo[appended]).dump());
         total.frames += r.ticks;
         total.scenes += static_cast<long>(r.counters.at("scenes"));
         total.scene_hours += r.counters.at("scene_hours");

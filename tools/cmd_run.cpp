@@ -40,15 +40,7 @@ int run_command(const RunArgs& args) {
   check_distinct_files(files);
   check_suite_checks(suite);
   check_policy_options(args.policy, args.decide_every);
-  if (args.seed >= 0) {
-    // One seed for all: a suite's several seeds of a scenario become one item.
-    for (SuiteItem& item : suite.items) item.seed = args.seed;
-    suite.items.erase(std::unique(suite.items.begin(), suite.items.end(),
-                                  [](const SuiteItem& a, const SuiteItem& b) {
-                                    return a.scenario.name == b.scenario.name && a.seed == b.seed;
-                                  }),
-                      suite.items.end());
-  }
+  override_seed(suite, args.seed);
   RunOptions options;
   options.duration_s = args.duration_s;
   options.decide_every = args.decide_every;

@@ -61,7 +61,7 @@ void remove_stale_temporaries(const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const std::string prefix = target.filename().string() + ".tmp.";
+  const std::string prefix = fs::path(atomic_temporary_prefix(path)).filename().string();
   std::vector<fs::path> stale;
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
@@ -260,8 +260,12 @@ const CommandRegistration registration(
       auto args = std::make_shared<TrainArgs>();
       app.footer(kTrainFooter);
       app.add_option("--data,-d", args->data, "log databases from `bevsim record`, comma-separated")->required();
-      app.add_option("--preset", args->preset, "model preset: tiny, small or paper")->capture_default_str();
-      app.add_option("--config", args->config, "model YAML: `preset:` plus overrides of any field");
+      CLI::Option* preset =
+          app.add_option("--preset", args->preset, "model preset: tiny, small or paper")->capture_default_str();
+      // A config names its own preset (`preset:`, small when absent): a --preset beside it would be
+      // dropped without a word.
+      app.add_option("--config", args->config, "model YAML: `preset:` plus overrides of any field")
+          ->excludes(preset);
       app.add_option("--out,-o", args->out, "checkpoint (written atomically; curves go to <out>.train.csv)")
           ->capture_default_str();
       app.add_option("--steps", args->steps, "train until this optimizer step")

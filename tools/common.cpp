@@ -173,6 +173,16 @@ std::vector<NamedPath> suite_inputs(const Suite& suite) {
   return files;
 }
 
+void override_seed(Suite& suite, int seed) {
+  if (seed < 0) return;
+  for (SuiteItem& item : suite.items) item.seed = seed;
+  suite.items.erase(std::unique(suite.items.begin(), suite.items.end(),
+                                [](const SuiteItem& a, const SuiteItem& b) {
+                                  return a.scenario.name == b.scenario.name && a.seed == b.seed;
+                                }),
+                    suite.items.end());
+}
+
 void check_suite_checks(const Suite& suite) {
   for (const SuiteItem& item : suite.items) validate_checks(item.scenario);
 }

@@ -59,6 +59,10 @@ std::vector<NamedPath> run_output_files(const std::string& dir);
 // files), for check_distinct_files against a command's outputs.
 std::vector<NamedPath> suite_inputs(const Suite& suite);
 
+// --seed N for every scenario: each item gets seed N, and a suite's several seeds of a scenario
+// become one item (so that no run is made twice). A negative seed keeps the suite's seeds.
+void override_seed(Suite& suite, int seed);
+
 // Refuses, before anything runs, a scenario whose `checks:` name a metric key that a closed-loop
 // result does not have (bevsim::Error "file:line: checks.<key>: why").
 void check_suite_checks(const Suite& suite);

@@ -66,31 +66,4 @@ std::map<std::pair<std::string, std::int64_t>, std::string> recorded_runs(const 
   return runs;
 }
 
-std::string part_folder(const std::string& out) { return out + ".part-" + scratch_tag(); }
-
-int remove_stale_parts(const std::string& out) {
-  namespace fs = std::filesystem;
-  const fs::path target(out);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const std::string prefix = target.filename().string() + ".part-";
-  std::vector<fs::path> stale;
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    // Only a part folder of this version's, tagged with its owner (host and pid) whose process is
-    // gone: a plain file that matches the name is the user's, whatever it holds, and stays.
-    std::error_code kind;
-    if (!it->is_directory(kind) || !stale_scratch(name.substr(prefix.size()))) continue;
-    stale.push_back(it->path());
-  }
-  int removed = 0;
-  for (const fs::path& p : stale) {
-    std::error_code rm;
-    fs::remove_all(p, rm);
-    if (!rm) ++removed;
-  }
-  return removed;
-}
-
 }  // namespace bevsim::tools

@@ -34,12 +34,4 @@ RecordStats record_item(LogWriter& writer, const SuiteItem& item, const RecordOp
 // but no training sample.)
 std::map<std::pair<std::string, std::int64_t>, std::string> recorded_runs(const std::string& path);
 
-// The scratch folder of this process's part logs: `<out>.part-<host>-<pid>`.
-std::string part_folder(const std::string& out);
-
-// Removes what killed `record` processes left next to `out`: part folders `<out>.part-<host>-<pid>`
-// whose process is dead (on this host). Plain files that match `<out>.part-*` are left alone:
-// they may be anybody's. Returns how many it removed.
-int remove_stale_parts(const std::string& out);
-
 }  // namespace bevsim::tools

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "sim/score/metrics.hpp"
 #include "sim/world/error.hpp"
 #include "sim/world/results.hpp"
 #include "sim/world/yaml_file.hpp"
@@ -168,7 +169,9 @@ void check_baseline(const ResultsDocument& baseline, const std::string& policy,
 Comparison compare_results(const nlohmann::json& baseline_json, const nlohmann::json& current_json,
                            const ToleranceTable& tolerances, const CompareOptions& options) {
   const ResultsDocument baseline = results_from_json(baseline_json, options.baseline_name);
+  check_result_metrics(baseline, options.baseline_name);
   const ResultsDocument current = results_from_json(current_json, "results");
+  check_result_metrics(current, "results");
   check_baseline(baseline, current.policy, current.suite, options.baseline_name);
   Comparison c;
   c.allow_new = options.allow_new;
@@ -314,6 +317,8 @@ nlohmann::json merge_results(const std::vector<std::pair<std::string, nlohmann::
   for (std::size_t d = 0; d < documents.size(); ++d) {
     const auto& [file, json] = documents[d];
     const ResultsDocument doc = results_from_json(json, file);
+    check_result_metrics(doc, file);
+    if (doc.policy.empty()) throw Error(file + ": policy: missing; merge keeps the policy of its inputs");
     if (d == 0) {
       suite = doc.suite;
       policy = doc.policy;

@@ -12,8 +12,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <thread>
+#include <vector>
 
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
@@ -47,6 +49,16 @@ void print_progress(std::size_t done, std::size_t total, const ScenarioResult& r
   std::printf("[%zu/%zu] %-24s seed=%-4d policy=%-8s %-6s ticks=%-5ld ego=%.1fm  %.2fs%s%s\n", done, total,
               r.name.c_str(), r.seed, r.policy.c_str(), r.status.c_str(), r.ticks, r.ego_distance_m, wall_s,
               r.error.empty() ? "" : "  error: ", r.error.c_str());
+  // The ego brakes when its policy fails (a documented fallback, counted in policy_failure_share):
+  // say so, with the first cause, so that a model that fails at every tick is not taken for one
+  // that drives.
+  const auto failures = r.counters.find("policy_failures");
+  if (failures != r.counters.end() && failures->second > 0) {
+    const auto first = std::find_if(r.events.begin(), r.events.end(),
+                                    [](const RunEvent& e) { return e.type == "policy_failure"; });
+    std::printf("        the policy failed at %.0f decision(s); the ego braked instead%s%s\n", failures->second,
+                first == r.events.end() ? "" : ". First: ", first == r.events.end() ? "" : first->detail.c_str());
+  }
   std::fflush(stdout);
 }
 
@@ -295,6 +307,33 @@ std::vector<SuiteItem> shard_items(const std::vector<SuiteItem>& items, const st
   for (std::size_t k = static_cast<std::size_t>(index - 1); k < items.size(); k += static_cast<std::size_t>(count))
     out.push_back(items[k]);
   return out;
+}
+
+std::string part_folder(const std::string& out) { return out + ".part-" + scratch_tag(); }
+
+int remove_stale_parts(const std::string& out) {
+  namespace fs = std::filesystem;
+  const fs::path target(out);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const std::string prefix = target.filename().string() + ".part-";
+  std::vector<fs::path> stale;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    // Only a part folder of this version's, tagged with its owner (host and pid) whose process is
+    // gone: a plain file that matches the name is the user's, whatever it holds, and stays.
+    std::error_code kind;
+    if (!it->is_directory(kind) || !stale_scratch(name.substr(prefix.size()))) continue;
+    stale.push_back(it->path());
+  }
+  int removed = 0;
+  for (const fs::path& p : stale) {
+    std::error_code rm;
+    fs::remove_all(p, rm);
+    if (!rm) ++removed;
+  }
+  return removed;
 }
 
 }  // namespace bevsim::tools

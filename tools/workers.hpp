@@ -79,4 +79,13 @@ std::string scratch_tag();
 // Whether a scratch tag "<host>-<pid>" names a process of this host that is no longer alive.
 bool stale_scratch(const std::string& tag);
 
+// The scratch folder of this process for an output `out` (a file or a folder), next to it:
+// `<out>.part-<host>-<pid>`. What goes there is moved into place when the work is whole.
+std::string part_folder(const std::string& out);
+
+// Removes what killed processes left next to `out`: part folders `<out>.part-<host>-<pid>`
+// whose process is dead (on this host). Plain files that match `<out>.part-*` are left alone:
+// they may be anybody's. Returns how many it removed.
+int remove_stale_parts(const std::string& out);
+
 }  // namespace bevsim::tools

@@ -169,6 +169,29 @@ MetricKey parse_metric_key(const std::string& key) {
   return out;
 }
 
+void check_result_metrics(const ResultsDocument& doc, const std::string& where) {
+  for (std::size_t i = 0; i < doc.scenarios.size(); ++i) {
+    const ScenarioResult& r = doc.scenarios[i];
+    const std::string entry = where + ": scenarios[" + std::to_string(i) + "] (" + r.name + " seed " +
+                              std::to_string(r.seed) + "): metrics.";
+    for (const auto& [key, value] : r.metrics) {
+      const MetricInfo* info = nullptr;
+      try {
+        info = &metric_info(parse_metric_key(key).name);
+      } catch (const Error& e) {
+        throw Error(entry + key + ": " + e.what());
+      }
+      const std::string name = info->name, unit = info->unit;
+      const bool share = info->aggregate == MetricAggregate::share ||
+                         (name.size() > 6 && name.compare(name.size() - 6, 6, "_share") == 0);
+      if (share && !(value >= 0.0 && value <= 1.0))
+        throw Error(entry + key + ": " + nlohmann::json(value).dump() + " is a share, so in [0, 1]");
+      if (unit == "count" && !(value >= 0.0))
+        throw Error(entry + key + ": " + nlohmann::json(value).dump() + " is a count, so >= 0");
+    }
+  }
+}
+
 std::vector<std::string> select_metrics(const std::vector<std::string>& names,
                                         const std::vector<MetricKind>& kinds) {
   auto wanted = [&](MetricKind k) {

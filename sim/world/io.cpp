@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -13,6 +14,15 @@
 #include "sim/world/error.hpp"
 
 namespace bevsim {
+
+std::string atomic_temporary_prefix(const std::string& path) {
+  // ".tmp." and a pid of up to 7 digits (Linux's pid_max is at most 4194304) after the name.
+  constexpr std::size_t kLongestName = 255 - 12;
+  const std::size_t slash = path.rfind('/');
+  const std::size_t name_start = slash == std::string::npos ? 0 : slash + 1;
+  const std::size_t keep = std::min(path.size() - name_start, kLongestName);
+  return path.substr(0, name_start + keep) + ".tmp.";
+}
 
 void write_file_atomic(const std::string& path, const std::string& contents) {
   namespace fs = std::filesystem;
@@ -28,7 +38,7 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
   // A device or FIFO would be replaced by a regular file (the write renames into place).
   if (fs::exists(fs::symlink_status(target, ec)) && !fs::is_regular_file(target, ec) && !fs::is_symlink(target, ec))
     throw Error(path + ": cannot write: it exists and is not a regular file (a device, FIFO or socket)");
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = atomic_temporary_prefix(path) + std::to_string(::getpid());
   {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (!f) throw Error(path + ": cannot write: " + std::strerror(errno));

@@ -11,6 +11,11 @@ namespace bevsim {
 // Creates missing parent folders. Throws bevsim::Error naming the path on failure.
 void write_file_atomic(const std::string& path, const std::string& contents);
 
+// The start of the temporary names that write_file_atomic uses for `path`: `<path>.tmp.`, to which
+// it adds its pid. A file name too long for that (names have at most 255 bytes) is cut, so that
+// every legal `path` can be written.
+std::string atomic_temporary_prefix(const std::string& path);
+
 // Reads a whole file. Throws bevsim::Error naming the path when it is missing, a folder, or
 // cannot be read.
 std::string read_file(const std::string& path);

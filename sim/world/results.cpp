@@ -65,7 +65,7 @@ using nlohmann::json;
 std::string type_of(const json& v) {
   if (v.is_null()) return "null";
   if (v.is_boolean()) return "true/false";
-  if (v.is_number()) return "a number";
+  if (v.is_number()) return v.dump();
   if (v.is_string()) return "a string (" + v.dump() + ")";
   if (v.is_array()) return "a list";
   return "an object";
@@ -162,13 +162,17 @@ ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
     throw Error("status: must be \"ok\" or \"failed\", not \"" + r.status + "\"");
   r.error = string_field(j, "error", "");
   if (j.contains("ticks")) {
-    if (!j.at("ticks").is_number_integer()) bad_field("ticks", "an integer", j.at("ticks"));
+    if (!j.at("ticks").is_number_integer() || j.at("ticks").get<long>() < 0)
+      bad_field("ticks", "an integer >= 0", j.at("ticks"));
     r.ticks = j.at("ticks").get<long>();
   }
   r.ego_distance_m = number_field(j, "ego_distance_m", 0.0);
+  if (r.ego_distance_m < 0.0) bad_field("ego_distance_m", "a distance >= 0", j.at("ego_distance_m"));
   r.frames_hash = string_field(j, "frames_hash", "");
   r.metrics = number_map(j, "metrics");
   r.counters = number_map(j, "counters");
+  for (const auto& [name, value] : r.counters)  // counts, shares and hours
+    if (value < 0.0) bad_field("counters." + name, "a number >= 0", j.at("counters").at(name));
   if (j.contains("events")) r.events = events_from_json(j.at("events"));
   if (j.contains("checks")) {
     const json& checks = j.at("checks");
@@ -202,6 +206,31 @@ ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
   return r;
 }
 
+namespace {
+
+// `settings` of a results document: the keys that run_settings() writes (tools/common.hpp),
+// each of its type. Throws bevsim::Error "settings.<key>: why".
+void check_run_settings(const json& settings) {
+  if (!settings.is_object()) bad_field("settings", "an object", settings);
+  for (const auto& [key, value] : settings.items()) {
+    const std::string field = "settings." + key;
+    if (key == "duration_s") {
+      if (!value.is_number() || !(value.get<double>() >= 0.0) || !std::isfinite(value.get<double>()))
+        bad_field(field, "a duration in s >= 0 (0: each scenario's own)", value);
+    } else if (key == "decide_every") {
+      if (!value.is_number_integer() || value.get<std::int64_t>() < 1) bad_field(field, "an integer >= 1", value);
+    } else if (key == "background") {
+      if (!value.is_string() ||
+          (value != "scenario" && value != "reactive" && value != "replay"))
+        bad_field(field, "\"scenario\", \"reactive\" or \"replay\"", value);
+    } else {
+      throw Error(field + ": unknown setting (known: background, decide_every, duration_s)");
+    }
+  }
+}
+
+}  // namespace
+
 ResultsDocument results_from_json(const nlohmann::json& doc, const std::string& where) {
   if (!doc.is_object())
     throw Error(where + ": not a bevsim results document (expected a JSON object)");
@@ -218,8 +247,11 @@ ResultsDocument results_from_json(const nlohmann::json& doc, const std::string& 
   if (!doc.contains("scenarios") || !doc.at("scenarios").is_array())
     throw Error(where + ": scenarios: missing or not a list; not a bevsim results document");
   if (doc.contains("settings")) {
-    if (!doc.at("settings").is_object())
-      throw Error(where + ": settings: expected an object, got " + type_of(doc.at("settings")));
+    try {
+      check_run_settings(doc.at("settings"));
+    } catch (const Error& e) {
+      throw Error(where + ": " + e.what());
+    }
     out.settings = doc.at("settings");
   }
   if (doc.contains("summary") && !doc.at("summary").is_object())

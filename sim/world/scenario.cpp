@@ -32,6 +32,8 @@ namespace {
 // few hundred; a chain of aliases can make 10^9 of one line each (a "billion laughs"), which every
 // reader of the document would then walk.
 constexpr std::size_t kMaxYamlNodes = 100000;
+// The deepest nesting of mappings and lists a document may have; bevsim's files need 4.
+constexpr int kMaxYamlDepth = 64;
 
 // Records where each document starts and ignores the rest of the events.
 class DocumentStarts final : public YAML::EventHandler {
@@ -71,15 +73,21 @@ int second_document_line(const std::string& path) {
 // Walks every mapping of a document: yaml-cpp keeps one of two equal keys without a word, and
 // would fail later with "bad conversion" (and no file) on a key that is a list or a mapping.
 void check_keys(const std::string& path, const YAML::Node& node, const std::string& where,
-                std::size_t& walked) {
+                std::size_t& walked, int depth = 0) {
   if (++walked > kMaxYamlNodes)
     throw Error(path + ":" + std::to_string(yaml_line(node)) + ": " +
                 (where.empty() ? "(file)" : where) + ": more than " +
                 std::to_string(kMaxYamlNodes) +
                 " YAML nodes once aliases are expanded; is it an alias bomb?");
+  // yaml-cpp lets an alias stand inside the node it names (`a: &a [*a]`), which makes a cycle:
+  // without this bound the walk would overflow the stack.
+  if (depth > kMaxYamlDepth)
+    throw Error(path + ":" + std::to_string(yaml_line(node)) + ": " +
+                where.substr(0, where.find_first_of(".[")) + ": nested more than " + std::to_string(kMaxYamlDepth) +
+                " levels deep once aliases are expanded; does an alias stand inside the node it names?");
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i)
-      check_keys(path, node[i], where + "[" + std::to_string(i) + "]", walked);
+      check_keys(path, node[i], where + "[" + std::to_string(i) + "]", walked, depth + 1);
     return;
   }
   if (!node.IsMap()) return;
@@ -95,7 +103,7 @@ void check_keys(const std::string& path, const YAML::Node& node, const std::stri
     if (!added)
       throw Error(path + ":" + std::to_string(yaml_line(kv.first)) + ": " + field +
                   ": duplicate key (first given at line " + std::to_string(it->second) + ")");
-    check_keys(path, kv.second, field, walked);
+    check_keys(path, kv.second, field, walked, depth + 1);
   }
 }
 

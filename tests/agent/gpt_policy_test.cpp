@@ -6,6 +6,12 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <deque>
+
+#include "agent/gpt.hpp"
+#include "sim/world/error.hpp"
+#include "tests/support/demo_intersection.hpp"
+#include "tests/support/test_tmp.hpp"
 
 namespace bevsim::agent {
 namespace {
@@ -106,4 +112,36 @@ TEST(FitWaypointsCubic, SmoothsAJitteredCubic) {
 }
 
 }  // namespace
+// A model whose waypoints are not finite fails at every tick, and each failure names that cause.
+// It once said "last_motion is null" from the second tick on: the first failure had left the
+// policy without the ego it last saw while the model had taken its step.
+TEST(GptPolicy, EveryFailedDecisionNamesItsOwnCause) {
+  GptConfig config = GptConfig::preset("tiny");
+  config.waypoint_scale_m = 1e300;  // finite, but the waypoints overflow float
+  const std::string path = (test::test_tmp_dir("gpt_policy") / "overflow.pt").string();
+  GptTrainer(config).save(path, /*with_training_state=*/false);
+  GptPolicy policy(path);
+  const BevDemoScene scene = make_demo_intersection();
+  policy.begin_run(scene.map);
+  std::deque<Frame> history;
+  const std::vector<std::string> route;
+  for (int tick = 0; tick < 3; ++tick) {
+    Frame frame = scene.frame;
+    frame.t = tick * 0.1;
+    frame.ego.pose.x += tick * 0.5;
+    history.push_back(frame);
+    PolicyInput input;
+    input.history = &history;
+    input.map = &scene.map;
+    input.ego_route = &route;
+    input.tick = tick;
+    try {
+      policy.decide(input);
+      ADD_FAILURE() << "tick " << tick << ": inf waypoints passed as a decision";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("output waypoints"), std::string::npos) << "tick " << tick << ": " << e.what();
+    }
+  }
+}
+
 }  // namespace bevsim::agent

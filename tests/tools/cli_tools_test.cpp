@@ -120,9 +120,19 @@ TEST(CliRecord, ResumeRefusesARunRecordedWithOtherSettingsOrOnAChangedNetwork) {
   // Other settings: refused too, naming the run and both settings.
   EXPECT_EQ(run_bevsim("record" + base + " --resume --duration 4", db + ".4.log"), 2);
   const std::string other = bevsim::read_file(db + ".4.log");
-  EXPECT_NE(other.find("holds highway seed 1 recorded with {\"duration_s\":3.0,\"egos\":\"ego\""), std::string::npos)
+  EXPECT_NE(other.find("holds highway seed 1 recorded with duration_s 3.0, but this record has 4.0"),
+            std::string::npos)
       << other;
-  EXPECT_NE(other.find("but this record has {\"duration_s\":4.0"), std::string::npos) << other;
+  // An edited routes file (one more comment line) makes another run, as --duration does.
+  const std::string trips = bevsim::read_file(dir + "/vehicles.trips.xml");
+  std::ofstream(dir + "/vehicles.trips.xml", std::ios::app) << "<!-- edited -->\n";
+  EXPECT_EQ(run_bevsim("record" + args + " --resume", db + ".5.log"), 2);
+  const std::string edited = bevsim::read_file(db + ".5.log");
+  EXPECT_NE(edited.find("holds highway seed 1, recorded before its scenario file, routes or additional files "
+                        "changed (" + dir + "/highway.yaml)"),
+            std::string::npos)
+      << edited;
+  bevsim::write_file_atomic(dir + "/vehicles.trips.xml", trips);
   // The same network file with one more comment line hashes differently.
   std::ofstream(dir + "/highway.net.xml", std::ios::app) << "<!-- edited -->\n";
   EXPECT_EQ(run_bevsim("record" + args + " --resume", db + ".3.log"), 2);
@@ -347,5 +357,18 @@ TEST(CliTrain, ResumeContinuesExactlyAsAnUninterruptedRun) {
       << bevsim::read_file(run + ".bad.log");
 }
 #endif
+
+// A file name may have 255 bytes; the temporary name of an atomic write, which adds
+// `.tmp.<pid>`, must not make such a name fail ("File name too long").
+TEST(CliMerge, WritesAnOutputWhoseNameHasTheLongestLegalLength) {
+  const std::string dir = tmp("long-name");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string out = dir + "/" + std::string(250, 'a') + ".json";  // 255 bytes
+  const std::string input = kRoot + "/tests/tools/fixtures/bad/results.json";
+  ASSERT_EQ(run_bevsim("merge " + input + " --out " + out, dir + "/merge.log"), 0) << bevsim::read_file(dir + "/merge.log");
+  EXPECT_EQ(nlohmann::json::parse(bevsim::read_file(out))["scenarios"].size(),
+            nlohmann::json::parse(bevsim::read_file(input))["scenarios"].size());
+}
 
 }  // namespace

@@ -374,4 +374,47 @@ TEST(Faults, TrainSigkillLeavesTheLastCheckpointAndResumeKeepsOneRowPerStep) {
 
 #endif  // BEVSIM_HAVE_GPT
 
+// The files of a folder (recursively) with their contents.
+std::map<std::string, std::string> folder_contents(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.is_regular_file()) out[fs::relative(entry.path(), dir).string()] = read_file(entry.path().string());
+  return out;
+}
+
+// predict makes its strips in a scratch folder and swaps them in with prediction.json at the end:
+// a predict killed by SIGTERM leaves an earlier prediction in --out whole, with its own pictures,
+// and the next predict removes the dead one's scratch folder.
+TEST(Faults, PredictSigtermKeepsTheEarlierPredictionWithItsOwnStrips) {
+  const std::string out = tmp("predict-term"), log = tmp("predict-term.log");
+  fs::remove_all(out);
+  const std::vector<std::string> args = {
+      "predict", kRoot + "/scenarios/redlight_queue/redlight_queue.yaml", "--model",
+      kRoot + "/agent/models/bevgpt-small.pt", "--horizon-s", "1", "--every", "20", "--out", out};
+  auto command_line = [](const std::vector<std::string>& words) {
+    std::string line;
+    for (const std::string& w : words) line += w + " ";
+    return line;
+  };
+  ASSERT_EQ(run_bevsim(command_line(args) + "--actions logged", log + ".1"), 0) << read_file(log + ".1");
+  const auto before = folder_contents(out);
+  ASSERT_GT(before.size(), 3u) << "prediction.json and some strips";
+
+  std::vector<std::string> model_actions = args;
+  model_actions.insert(model_actions.end(), {"--actions", "model"});
+  const pid_t pid = spawn_bevsim(model_actions, log);
+  ASSERT_TRUE(wait_until([&] { return log_has(log, "3 scene(s)"); }, 120.0)) << read_file(log);
+  ::kill(pid, SIGTERM);
+  const int status = reap(pid, 10.0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << read_file(log);
+  EXPECT_EQ(folder_contents(out), before) << "the killed predict changed the earlier prediction";
+
+  ASSERT_EQ(run_bevsim(command_line(model_actions), log + ".2"), 0) << read_file(log + ".2");
+  EXPECT_EQ(nlohmann::json::parse(read_file(out + "/prediction.json"))["actions"], "model");
+  // (Only this test's names: other tests write next to it meanwhile.)
+  for (const auto& entry : fs::directory_iterator(fs::path(out).parent_path()))
+    EXPECT_NE(entry.path().filename().string().rfind("predict-term.part-", 0), 0u)
+        << entry.path() << ": the scratch folder of the killed predict is left";
+}
+
 }  // namespace

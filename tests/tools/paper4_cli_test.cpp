@@ -118,4 +118,19 @@ TEST(Predict, ScoresEveryMethodAtEveryHorizonAndIsDeterministic) {
   EXPECT_NE(own["scenes"][0]["metrics"], doc["scenes"][0]["metrics"]);
 }
 
+// --seed N for every scenario makes a suite's several seeds of a scenario one run, as in `run`:
+// the same scene is not predicted twice.
+TEST(Predict, OneSeedForAllPredictsEachScenarioOnce) {
+  const std::string suite = tmp("two-seeds.yaml"), out = tmp("one-seed");
+  std::ofstream(suite) << "name: two_seeds\nscenarios: [" << kRoot
+                       << "/scenarios/redlight_queue/redlight_queue.yaml]\nseeds: [1, 2]\n";
+  ASSERT_EQ(run_bevsim("predict " + suite + " --model " + kModel + " --duration 3 --horizon-s 1 --seed 5 --out " + out,
+                       out + ".log"),
+            0)
+      << read_file(out + ".log");
+  const auto doc = nlohmann::json::parse(read_file(out + "/prediction.json"));
+  ASSERT_EQ(doc["scenes"].size(), 1u) << "30 frames, K = 8: one t0 (7) of one run";
+  EXPECT_EQ(doc["scenes"][0]["seed"], 5);
+}
+
 }  // namespace

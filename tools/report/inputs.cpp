@@ -64,6 +64,7 @@ ReportInput load_report_input(const std::string& results_path) {
   // The same checks as every reader of results.json: format, types of every field (a metric that
   // is a string is an error, never dropped), no (name, seed) twice.
   ResultsDocument parsed = results_from_json(doc, results_path);
+  check_result_metrics(parsed, results_path);
   in.policy = parsed.policy;
   in.suite = parsed.suite;
   in.scenarios = std::move(parsed.scenarios);
