@@ -7,7 +7,6 @@
 // DIR/strips/, and with --video an MP4 per scene in DIR/videos/. They are made in a scratch folder
 // next to DIR and replace an earlier run's whole at the end (publish).
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -213,19 +212,17 @@ class Predictor {
 // pictures (a SIGKILL can still land between two renames).
 void publish(const std::string& scratch, const std::string& out, const std::string& json) {
   write_file_atomic(scratch + "/prediction.json", json);
-  sigset_t held, before;
-  sigemptyset(&held);
-  for (const int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&held, s);
-  sigprocmask(SIG_BLOCK, &held, &before);
   std::error_code ec;
-  for (const char* folder : {"strips", "videos"}) {
-    const fs::path mine = fs::path(scratch) / folder, theirs = fs::path(out) / folder;
-    if (fs::exists(theirs, ec)) fs::rename(theirs, fs::path(scratch) / (std::string(folder) + ".old"), ec);
-    if (!ec && fs::exists(mine)) fs::rename(mine, theirs, ec);
-    if (ec) break;
+  {
+    const HeldSignals held;
+    for (const char* folder : {"strips", "videos"}) {
+      const fs::path mine = fs::path(scratch) / folder, theirs = fs::path(out) / folder;
+      if (fs::exists(theirs, ec)) fs::rename(theirs, fs::path(scratch) / (std::string(folder) + ".old"), ec);
+      if (!ec && fs::exists(mine)) fs::rename(mine, theirs, ec);
+      if (ec) break;
+    }
+    if (!ec) fs::rename(fs::path(scratch) / "prediction.json", fs::path(out) / "prediction.json", ec);
   }
-  if (!ec) fs::rename(fs::path(scratch) / "prediction.json", fs::path(out) / "prediction.json", ec);
-  sigprocmask(SIG_SETMASK, &before, nullptr);
   if (ec) throw Error(out + ": cannot move the prediction into place: " + ec.message());
 }
 

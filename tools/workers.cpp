@@ -309,6 +309,15 @@ std::vector<SuiteItem> shard_items(const std::vector<SuiteItem>& items, const st
   return out;
 }
 
+HeldSignals::HeldSignals() {
+  sigset_t held;
+  sigemptyset(&held);
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&held, s);
+  sigprocmask(SIG_BLOCK, &held, &before_);
+}
+
+HeldSignals::~HeldSignals() { sigprocmask(SIG_SETMASK, &before_, nullptr); }
+
 std::string part_folder(const std::string& out) { return out + ".part-" + scratch_tag(); }
 
 int remove_stale_parts(const std::string& out) {

@@ -66,6 +66,20 @@ class StopSignals {
   struct sigaction old_[3];
 };
 
+// Holds off SIGINT, SIGTERM and SIGHUP while it lives; one that arrives meanwhile is delivered
+// when it ends. For a short burst of writes that must land together (the files of a report, the
+// swap of predict's pictures), so that a stopped command leaves all of them or none.
+class HeldSignals {
+ public:
+  HeldSignals();
+  ~HeldSignals();
+  HeldSignals(const HeldSignals&) = delete;
+  HeldSignals& operator=(const HeldSignals&) = delete;
+
+ private:
+  sigset_t before_;
+};
+
 // Flushes stdio, then ends the process by `signal` with its default action (so that a calling
 // shell sees a death by SIGINT and stops too), or exits 128 + signal if that returns.
 [[noreturn]] void die_of_signal(int signal);

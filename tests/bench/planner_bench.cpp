@@ -34,9 +34,10 @@ PlanRequest curve_request(int M) {
   return r;
 }
 
-// 10 .. 640 pieces, doubling, for the O(M) fit.
+// 10 .. 640 pieces, doubling, for the O(M) fit, and M = 40 (4 s of 0.1 s waypoints: every
+// decision of the closed loop).
 void sweep(benchmark::internal::Benchmark* b) {
-  b->RangeMultiplier(2)->Range(10, 640)->Complexity(benchmark::oN)->Unit(benchmark::kMicrosecond);
+  b->RangeMultiplier(2)->Range(10, 640)->Arg(40)->Complexity(benchmark::oN)->Unit(benchmark::kMicrosecond);
 }
 
 void BM_PlanMinJerk(benchmark::State& state) {

@@ -330,6 +330,26 @@ TEST(Report, WritesEveryFileOnFixtures) {
   EXPECT_EQ(bevsim::read_file(out + "/summary.csv"), bevsim::tools::summary_csv(fixture_inputs()));
 }
 
+// Runs with other settings go side by side, as asked, with a note that says so.
+TEST(Report, RunsWithOtherSettingsGetANote) {
+  const std::string dir = tmp("settings");
+  fs::create_directories(dir + "/a");
+  auto doc = nlohmann::json::parse(bevsim::read_file(kCv));
+  doc["settings"] = {{"background", "scenario"}, {"decide_every", 1}, {"duration_s", 3.0}};
+  bevsim::write_file_atomic(dir + "/a/results.json", doc.dump());
+  bevsim::tools::ReportOptions options;
+  options.out_dir = dir + "/out";
+  const auto summary = bevsim::tools::write_report({kIdm, dir + "/a/results.json"}, options);
+  bool noted = false;
+  for (const std::string& n : summary.notes)
+    noted = noted || n == "cv ran with settings {\"background\":\"scenario\",\"decide_every\":1,\"duration_s\":3.0}, "
+                          "idm with none recorded: their metrics do not compare one to one";
+  EXPECT_TRUE(noted) << (summary.notes.empty() ? "no notes" : summary.notes.back());
+  // The same settings: no such note.
+  const auto same = bevsim::tools::write_report({kIdm, kCv}, options);
+  for (const std::string& n : same.notes) EXPECT_EQ(n.find("settings"), std::string::npos) << n;
+}
+
 TEST(Report, LabelCountMustMatch) {
   bevsim::tools::ReportOptions options;
   options.out_dir = tmp("labels");

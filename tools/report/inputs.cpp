@@ -67,6 +67,7 @@ ReportInput load_report_input(const std::string& results_path) {
   check_result_metrics(parsed, results_path);
   in.policy = parsed.policy;
   in.suite = parsed.suite;
+  in.settings = parsed.settings;
   in.scenarios = std::move(parsed.scenarios);
   if (in.policy.empty()) in.policy = in.scenarios.empty() || in.scenarios[0].policy.empty() ? "unknown" : in.scenarios[0].policy;
   in.summary = summary_metrics(doc, results_path);

@@ -14,6 +14,7 @@
 #include "tools/common.hpp"
 #include "agent/prediction.hpp"
 #include "tools/report/parts.hpp"
+#include "tools/workers.hpp"
 #include "sim/sumo/sumo_world.hpp"
 #include "sim/world/scenario.hpp"
 
@@ -142,6 +143,15 @@ ReportSummary write_report(const std::vector<std::string>& paths, const ReportOp
 
   ReportSummary summary;
   std::vector<std::string> notes;
+  // Runs with other settings (another --duration, decide_every or background) are shown side by
+  // side, as asked, but not without a word: merge and regress refuse such pairs.
+  for (std::size_t i = 1; i < inputs.size(); ++i)
+    if (inputs[i].settings != inputs[0].settings)
+      notes.push_back(inputs[i].label + " ran with settings " +
+                      (inputs[i].settings.is_null() ? "not recorded" : inputs[i].settings.dump()) + ", " +
+                      inputs[0].label + " with " +
+                      (inputs[0].settings.is_null() ? "none recorded" : inputs[0].settings.dump()) +
+                      ": their metrics do not compare one to one");
 
   // 2. Scenario groups, ordered by (name, seed), with each input's result and trace.
   std::map<std::pair<std::string, int>, ScenarioGroup> by_key;
@@ -238,7 +248,9 @@ ReportSummary write_report(const std::vector<std::string>& paths, const ReportOp
   for (std::size_t i = 0; i < prediction_inputs.size(); ++i)
     predictions.push_back(prediction_section(std::move(prediction_inputs[i]), i, notes));
 
-  // 5. The files.
+  // 5. The files, in one burst with SIGINT/SIGTERM held off: a stopped report leaves an earlier
+  // report in --out whole, or this one whole, never a mix of the two.
+  const HeldSignals held;
   const PaperTable table = paper_table(inputs);
   const fs::path out(options.out_dir);
   auto write = [&](const std::string& rel, const std::string& contents) {

@@ -32,6 +32,7 @@ struct ReportInput {
   std::string policy;        // results.json "policy"
   std::string suite;         // results.json "suite"
   nlohmann::json provenance;  // run.json next to the results file, or null when absent
+  nlohmann::json settings;    // results.json "settings", or null in files from before them
   // Suite-level value of every metric key ("L2@1s", "ADE@avg", ...): summary.metrics when the
   // document has it, else the mean over the scenarios that have the key.
   std::map<std::string, double> summary;
