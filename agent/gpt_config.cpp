@@ -14,6 +14,7 @@
 #include "agent/gpt.hpp"
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
+#include "sim/world/yaml_file.hpp"
 
 namespace bevsim::agent {
 
@@ -173,6 +174,8 @@ struct Field {
 
 int yaml_int(const YAML::Node& n) {
   if (!n.IsScalar()) throw std::invalid_argument("expected an integer");
+  if (octal_looking_integer(n.Scalar()))
+    throw std::invalid_argument("'" + n.Scalar() + "' has a leading zero, which yaml-cpp reads as octal; write it without");
   try {
     return n.as<int>();
   } catch (const YAML::Exception&) {
@@ -189,6 +192,8 @@ double yaml_double(const YAML::Node& n) {
 }
 std::uint64_t yaml_u64(const YAML::Node& n) {
   if (!n.IsScalar()) throw std::invalid_argument("expected a non-negative integer");
+  if (octal_looking_integer(n.Scalar()))
+    throw std::invalid_argument("'" + n.Scalar() + "' has a leading zero, which yaml-cpp reads as octal; write it without");
   try {
     return n.as<std::uint64_t>();
   } catch (const YAML::Exception&) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <vector>
 #include <opencv2/videoio.hpp>
 
 #include "sim/bev/rasterizer.hpp"
@@ -11,6 +12,7 @@
 #include "sim/world/io.hpp"
 #include "sim/world/scenario.hpp"
 #include "tools/command.hpp"
+#include "tools/workers.hpp"
 
 namespace bevsim::tools {
 namespace {
@@ -31,6 +33,18 @@ int render_command(const RenderArgs& args) {
   const int seed = args.seed >= 0 ? args.seed : scenario.seed;
   prepare_output_dir(args.out, "--out");
   std::error_code ec;
+  // Frames and video are made in a scratch folder next to --out and replace an earlier render's
+  // at the end: no frame of another run stays behind, and a killed render leaves the old one.
+  remove_stale_parts(args.out);
+  const std::string scratch = part_folder(args.out);
+  prepare_output_dir(scratch, "--out");
+  struct RemovedAtExit {
+    std::string path;
+    ~RemovedAtExit() {
+      std::error_code rm;
+      fs::remove_all(path, rm);
+    }
+  } const scratch_removed{scratch};
 
   RunOptions options;
   options.duration_s = args.duration_s;
@@ -42,10 +56,8 @@ int render_command(const RenderArgs& args) {
                 " fps video; with --video give at most " +
                 std::to_string(static_cast<long>(10.0 / scenario.step_length_s)) + " ticks");
 
-  // The video goes to a temporary name with the same extension (the container is picked from
-  // it) and is renamed into place once complete.
   const std::string video_path = path_inside(args.out, scenario.name + ".mp4");
-  const std::string video_tmp = path_inside(args.out, "." + scenario.name + ".tmp.mp4");
+  const std::string video_tmp = path_inside(scratch, scenario.name + ".mp4");
   std::unique_ptr<BevRasterizer> rasterizer;
   cv::VideoWriter writer;
   long tick = 0, written = 0;
@@ -58,7 +70,7 @@ int render_command(const RenderArgs& args) {
     const cv::Mat rgb = to_rgb(bev, rasterizer->config(), args.scale);
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06ld.png", k);
-    write_png((fs::path(args.out) / name).string(), rgb);
+    write_png((fs::path(scratch) / name).string(), rgb);
     if (args.video) {
       if (!writer.isOpened()) {
         writer.open(video_tmp, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, rgb.size());
@@ -73,11 +85,25 @@ int render_command(const RenderArgs& args) {
   };
   run_reference(scenario, seed, options, on_frame);
   std::fprintf(stderr, "\n");
-  if (args.video && writer.isOpened()) {
-    writer.release();
-    fs::rename(video_tmp, video_path, ec);
-    if (ec) throw Error(video_path + ": cannot rename the video into place: " + ec.message());
+  if (writer.isOpened()) writer.release();
+  auto frames_in = [](const std::string& dir) {
+    std::vector<fs::path> frames;
+    std::error_code list;
+    for (fs::directory_iterator it(dir, list), end; !list && it != end; it.increment(list))
+      if (it->path().filename().string().rfind("frame_", 0) == 0 && it->path().extension() == ".png")
+        frames.push_back(it->path());
+    return frames;
+  };
+  {
+    const HeldSignals held;
+    for (const fs::path& old : frames_in(args.out))
+      if (!ec) fs::remove(old, ec);
+    for (const fs::path& made : frames_in(scratch))
+      if (!ec) fs::rename(made, fs::path(args.out) / made.filename(), ec);
+    if (!ec && args.video) fs::rename(video_tmp, video_path, ec);
+    if (!ec && !args.video) fs::remove(video_path, ec);  // an earlier render's, of other frames
   }
+  if (ec) throw Error(args.out + ": cannot move the frames into place: " + ec.message());
   std::fprintf(stderr, "render: wrote %ld PNG frames%s to %s\n", written,
                args.video ? (" and " + scenario.name + ".mp4").c_str() : "", args.out.c_str());
   return written > 0 ? 0 : 2;

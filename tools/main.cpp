@@ -2,6 +2,7 @@
 // tools/command.hpp. Subcommands live in tools/cmd_*.cpp.
 #include <CLI/CLI.hpp>
 #include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -87,6 +88,11 @@ CLI::Validator int_range(long long lo, long long hi) {
         const long long v = std::strtoll(text.c_str(), &end, 10);
         if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi)
           return "must be an integer in " + range + ", not `" + text + "`";
+        // CLI11 reads `010` as octal 8 (and a check cannot change the text it reads).
+        const std::size_t digits = text.find_first_not_of("+-");
+        if (text.size() > digits + 1 && text[digits] == '0')
+          return "must be an integer in " + range + " without a leading zero (it would read as octal), not `" +
+                 text + "`";
         return "";
       },
       "in " + range);
@@ -212,7 +218,14 @@ int main(int argc, char** argv) {
   for (auto& [sub, action] : actions) {
     if (!sub->parsed()) continue;
     try {
-      return action();
+      const int code = action();
+      // Output that could not be written (a full disk, a closed pipe: `plan > /dev/full`) is a
+      // failure, not a success with nothing written.
+      if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        std::fprintf(stderr, "bevsim: error: cannot write to standard output: %s\n", std::strerror(errno));
+        return 2;
+      }
+      return code;
     } catch (const std::bad_alloc&) {
       std::fprintf(
           stderr,

@@ -1,6 +1,7 @@
 // LogReader and FrameCursor: scenes and their frames read back from a log, checked as they
 // are read (a missing frame, an out-of-range kind or a foreign file is an error naming it).
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 
@@ -12,6 +13,24 @@
 namespace bevsim {
 
 using namespace log_detail;
+
+namespace {
+
+// What no SUMO actor can have: a size that is not positive (or beyond a road vehicle's), or a
+// speed beyond 1000 m/s. Samples from such a row would be garbage. The SQL of
+// check_stored_frames says the same.
+bool within_actor_range(const Actor& a) {
+  return a.length > 0 && a.length <= 100 && a.width > 0 && a.width <= 20 && std::abs(a.speed) <= 1000;
+}
+constexpr const char* kActorRange =
+    "out of any SUMO actor's range (size in (0, 100] x (0, 20] m, speed below 1000 m/s)";
+std::string actor_range_problem(const Actor& a) {
+  char values[128];
+  std::snprintf(values, sizeof values, "length %g m, width %g m, speed %g m/s: ", a.length, a.width, a.speed);
+  return values + std::string(kActorRange);
+}
+
+}  // namespace
 
 struct LogReader::Impl {
   std::shared_ptr<Connection> c;
@@ -182,6 +201,8 @@ bool FrameCursor::next(Frame& out) {
     dst->accel = k.real(a, 7, "actor_state.accel", id, dst->id);
     dst->length = k.real(a, 8, "actor_state.length", id, dst->id);
     dst->width = k.real(a, 9, "actor_state.width", id, dst->id);
+    if (!within_actor_range(*dst))
+      k.corrupt("frame id " + std::to_string(id) + ", actor '" + dst->id + "': " + actor_range_problem(*dst));
     k.actor_rc = k.step(k.actors);
   }
   out.actors.resize(n_actors);
@@ -311,12 +332,20 @@ void LogReader::check_stored_frames() const {
                 " s) does not come after frame " + column_text(order.get(), 1) + " (t = " +
                 column_text(order.get(), 2) + " s)");
   if (rc != SQLITE_DONE && rc != SQLITE_ROW) c.fail("cannot check the frame times");
-  Stmt finite(c,
-              "SELECT frame_id, actor_id FROM actor_state WHERE max(abs(x), abs(y), abs(yaw), abs(speed), abs(accel), "
-              "abs(length), abs(width)) > 1.7976931348623157e308 LIMIT 1");  // above DBL_MAX: inf
-  if ((rc = sqlite3_step(finite.get())) == SQLITE_ROW)
-    throw Error(c.path + ": corrupt log: frame id " + column_text(finite.get(), 0) + ", actor '" +
-                column_text(finite.get(), 1) + "': a value of actor_state is not finite");
+  // Every value finite (SQLite keeps inf: above DBL_MAX), and none that no SUMO actor can have
+  // (within_actor_range). One scan of the table for both.
+  Stmt values(c,
+              "SELECT frame_id, actor_id, length, width, speed, max(abs(x), abs(y), abs(yaw), abs(speed), abs(accel), "
+              "abs(length), abs(width)) > 1.7976931348623157e308 FROM actor_state WHERE max(abs(x), abs(y), "
+              "abs(yaw), abs(speed), abs(accel), abs(length), abs(width)) > 1.7976931348623157e308 OR NOT (length > 0 "
+              "AND length <= 100 AND width > 0 AND width <= 20 AND abs(speed) <= 1000) LIMIT 1");
+  if ((rc = sqlite3_step(values.get())) == SQLITE_ROW) {
+    sqlite3_stmt* v = values.get();
+    const std::string row = c.path + ": corrupt log: frame id " + column_text(v, 0) + ", actor '" + column_text(v, 1) + "': ";
+    if (sqlite3_column_int(v, 5) != 0) throw Error(row + "a value of actor_state is not finite");
+    throw Error(row + "length " + column_text(v, 2) + " m, width " + column_text(v, 3) + " m, speed " +
+                column_text(v, 4) + " m/s: " + kActorRange);
+  }
   if (rc != SQLITE_DONE && rc != SQLITE_ROW) c.fail("cannot check the actor states");
 }
 

@@ -186,8 +186,12 @@ void check_result_metrics(const ResultsDocument& doc, const std::string& where) 
                          (name.size() > 6 && name.compare(name.size() - 6, 6, "_share") == 0);
       if (share && !(value >= 0.0 && value <= 1.0))
         throw Error(entry + key + ": " + nlohmann::json(value).dump() + " is a share, so in [0, 1]");
-      if (unit == "count" && !(value >= 0.0))
-        throw Error(entry + key + ": " + nlohmann::json(value).dump() + " is a count, so >= 0");
+      // Every metric but progress (which falls when the ego backs up) is a distance, a time, a
+      // count, a ratio or a norm.
+      if (name != "progress" && !(value >= 0.0))
+        throw Error(entry + key + ": " + nlohmann::json(value).dump() + " is " +
+                    (unit == "count" ? "a count" : unit == "m" ? "a distance" : unit == "s" ? "a time" : "never negative") +
+                    ", so >= 0");
     }
   }
 }

@@ -104,7 +104,7 @@ MetricKey parse_metric_key(const std::string& key);
 // Checks the metrics of a results document against the registry, which results_from_json
 // (sim/world) cannot see: each key is a registered metric at a known horizon, written as
 // metric_key writes it ("L2@1s", not "L2@1.0s"); a share (CR, OR, ORda, *_share) lies in [0, 1]
-// and a count is >= 0. Throws bevsim::Error "<where>: scenarios[i] (<name> seed <s>): metrics.<key>: why".
+// and every metric but progress is >= 0. Throws bevsim::Error "<where>: scenarios[i] (<name> seed <s>): metrics.<key>: why".
 void check_result_metrics(const ResultsDocument& doc, const std::string& where);
 
 // Checks a user's selection of metric names (e.g. from a config) against the registry and the

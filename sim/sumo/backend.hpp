@@ -7,8 +7,13 @@
 // `namespace sumo_api = ...;` and BEVSIM_SUMO_BACKEND (the namespace name for this copy).
 #pragma once
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <iostream>
 #include <map>
 #include <set>
 #include <string>
@@ -118,6 +123,70 @@ inline void read_road_map_from_sumo(RoadMap& map, std::vector<ControlledLane>& c
   map.finalize();
 }
 
+// Copies what is written to stderr while it lives into memory, and passes it on to the real
+// stderr when it ends. libsumo writes SUMO's own error lines (the file and line of a broken
+// network) to stderr, while its exception says only "Process Error": the copy goes into the
+// message.
+class StderrCopy {
+ public:
+  StderrCopy() {
+    std::fflush(stderr);
+    fd_ = ::memfd_create("bevsim-sumo-stderr", MFD_CLOEXEC);
+    saved_ = fd_ < 0 ? -1 : ::dup(2);
+    if (saved_ >= 0) ::dup2(fd_, 2);
+  }
+  ~StderrCopy() { finish(); }
+  StderrCopy(const StderrCopy&) = delete;
+  StderrCopy& operator=(const StderrCopy&) = delete;
+
+  // Restores stderr (once) and returns what was written meanwhile, also passed on to it.
+  const std::string& finish() {
+    if (saved_ >= 0) {
+      std::cerr.flush();
+      std::fflush(stderr);
+      ::dup2(saved_, 2);
+      ::close(saved_);
+      saved_ = -1;
+      char buf[4096];
+      for (off_t at = 0;;) {
+        const ssize_t n = ::pread(fd_, buf, sizeof buf, at);
+        if (n <= 0) break;
+        text_.append(buf, static_cast<std::size_t>(n));
+        at += n;
+      }
+      if (!text_.empty() && ::write(2, text_.data(), text_.size()) < 0) {
+      }
+    }
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    return text_;
+  }
+  // The first error line SUMO wrote and its "In file" / "At line" lines, on one line.
+  std::string sumo_error() {
+    const std::string& all = finish();
+    const std::size_t start = all.find("Error: ");
+    if (start == std::string::npos) return "";
+    std::string out;
+    for (std::size_t i = start; i < all.size() && out.size() < 600; ++i) {
+      const char c = all[i];
+      if (c == '\n') {
+        const std::size_t next = all.find_first_not_of(' ', i + 1);
+        // SUMO continues an error on lines that start with a space.
+        if (next == std::string::npos || next == i + 1 || all.compare(next, 6, "Error:") == 0) break;
+        out += ' ';
+        i = next - 1;
+      } else {
+        out += c;
+      }
+    }
+    return out;
+  }
+
+ private:
+  int fd_ = -1, saved_ = -1;
+  std::string text_;
+};
+
 class Backend final : public SumoBackend {
  public:
   Backend(const Scenario& scenario, int seed, const SumoOptions& options)
@@ -151,7 +220,15 @@ class Backend final : public SumoBackend {
       args.push_back(fmt(kLaneChangeDurationS));
     }
     args.insert(args.end(), scenario.sumo_args.begin(), scenario.sumo_args.end());
-    call("Simulation::start", [&] { sumo_api::Simulation::start(args); });
+    StderrCopy sumo_stderr;
+    try {
+      call("Simulation::start", [&] { sumo_api::Simulation::start(args); });
+    } catch (const Error& e) {
+      const std::string said = sumo_stderr.sumo_error();
+      if (said.empty()) throw;
+      throw Error("scenario " + scenario_.name + " (" + scenario_.file + "): SUMO could not start: " + said);
+    }
+    sumo_stderr.finish();
     call("reading the road map", [&] { read_road_map(); });
     call("adding the ego", [&] { add_ego(); });
     call("waiting for the ego", [&] { wait_for_ego(); });

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <set>
 
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
@@ -156,6 +157,11 @@ ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
   if (r.name.empty() || r.name[0] == '.' || r.name.find_first_of("/\\") != std::string::npos || control)
     throw Error("name: `" + r.name + "` is empty, starts with `.` or holds `/`, `\\` or a control byte "
                 "(scenario names become file names)");
+  // The longest name for which trajectories/<name>-s<seed>.json fits a 255-byte file name.
+  constexpr std::size_t kLongestName = 255 - std::char_traits<char>::length("-s2147483647.json");
+  if (r.name.size() > kLongestName)
+    throw Error("name: " + std::to_string(r.name.size()) + " bytes, longer than " + std::to_string(kLongestName) +
+                " (trajectories/<name>-s<seed>.json must fit a file name)");
   r.policy = string_field(j, "policy", "");
   r.status = string_field(j, "status", "ok");
   if (r.status != "ok" && r.status != "failed")
@@ -288,8 +294,20 @@ nlohmann::json read_json_file(const std::string& path, const std::string& what) 
     throw Error(path + ": " + what + " is a folder, not a JSON file");
   // A FIFO would block the read, a device (/dev/zero) never end it.
   const std::string text = read_regular_file(path, what);
+  // A key given twice in one object would be kept once, silently (the last one wins).
+  std::vector<std::set<std::string>> keys_of_open_objects;
+  const nlohmann::json::parser_callback_t no_duplicate_keys = [&](int, nlohmann::json::parse_event_t event,
+                                                                   nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (event == Event::object_start) keys_of_open_objects.emplace_back();
+    if (event == Event::object_end) keys_of_open_objects.pop_back();
+    if (event == Event::key && !keys_of_open_objects.back().insert(parsed.get<std::string>()).second)
+      throw Error(path + ": " + what + ": key \"" + parsed.get<std::string>() +
+                  "\" is given twice in one object (a JSON reader would keep one of them)");
+    return true;
+  };
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, no_duplicate_keys);
   } catch (const nlohmann::json::exception& e) {
     // parse_error for bad syntax, out_of_range.406 for a number beyond a double ("1e999").
     // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 2: ..."; the

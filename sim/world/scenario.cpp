@@ -119,6 +119,10 @@ YAML::Node load_yaml_file(const std::string& path) {
   if (fs::is_directory(path, ec)) throw Error(path + ": is a folder, not a YAML file");
   // A device or a pipe (/dev/stdin, a FIFO) would block the read.
   if (!fs::is_regular_file(path, ec)) throw Error(path + ": not a regular file");
+  // yaml-cpp reports a NUL byte on the wrong line, as a bad hex number.
+  if (const std::string text = read_file(path); text.find('\0') != std::string::npos)
+    throw Error(path + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find('\0')), '\n')) +
+                ": (file): holds a NUL byte; a YAML file is text");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -331,6 +335,38 @@ std::vector<ScenarioCheck> read_checks(const Reader& parent) {
 }
 
 // Parses one scenario from an already-loaded YAML document.
+// Whether the SUMO option `name` names a file that SUMO writes (its outputs, dumps and logs).
+bool sumo_writes_file(const std::string& name) {
+  auto ends_with = [&](const std::string& tail) {
+    return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  return ends_with("-output") || ends_with("-dump") || name == "--log" || name == "-l" || name == "--error-log" ||
+         name == "--message-log" || name == "--save-state.files";
+}
+
+// SUMO's own outputs in sumo_args (--fcd-output, --tripinfo-output, --log, ...) must not name a
+// file of the scenario: SUMO would replace the network, a routes file or this very YAML.
+// Relative paths are SUMO's: from the working folder.
+void check_sumo_outputs(const Reader& r, const Scenario& s) {
+  std::vector<NamedPath> files = {{"the scenario file", s.file}, {"the network", s.network}};
+  for (const std::string& f : s.routes) files.push_back({"a routes file", f});
+  for (const std::string& f : s.additional) files.push_back({"an additional file", f});
+  for (std::size_t i = 0; i < s.sumo_args.size(); ++i) {
+    const std::string& arg = s.sumo_args[i];
+    const std::string name = sumo_option_name(arg);
+    if (!sumo_writes_file(name)) continue;
+    const std::size_t eq = arg.find('=');
+    const std::string value =
+        eq != std::string::npos ? arg.substr(eq + 1) : i + 1 < s.sumo_args.size() ? s.sumo_args[i + 1] : "";
+    if (!value.empty()) files.push_back({"SUMO's " + name, value, true});
+  }
+  try {
+    check_distinct_files(files);
+  } catch (const Error& e) {
+    r.fail(r.at("sumo_args"), "sumo_args", e.what());
+  }
+}
+
 Scenario read_scenario(const std::string& path, const YAML::Node& root) {
   Reader r(path, root);
   r.require_map("(scenario)");
@@ -378,6 +414,7 @@ Scenario read_scenario(const std::string& path, const YAML::Node& root) {
   for (const std::string& arg : s.sumo_args)
     if (owned_sumo_options().count(sumo_option_name(arg)))
       r.fail(r.at("sumo_args"), "sumo_args", "`" + arg + "` is set by bevsim itself");
+  check_sumo_outputs(r, s);
   if (!s.ego.existing) check_ego_edges(r, s.ego, s.network);
   s.checks = read_checks(r);
   try {

@@ -22,6 +22,14 @@ YAML::Node load_yaml_file(const std::string& path);
 // The 1-based line of a node, for messages (1 when the node has no position).
 int yaml_line(const YAML::Node& node);
 
+// Whether a scalar is a decimal integer with a leading zero ("010", "-07"): yaml-cpp reads it as
+// octal (8), where a reader (and YAML 1.2) would see 10, so bevsim refuses it.
+inline bool octal_looking_integer(const std::string& s) {
+  const std::size_t start = !s.empty() && (s[0] == '-' || s[0] == '+') ? 1 : 0;
+  return s.size() > start + 1 && s[start] == '0' &&
+         s.find_first_not_of("0123456789", start) == std::string::npos;
+}
+
 // A YAML mapping being read, with the file name for messages.
 class YamlReader {
  public:
@@ -51,6 +59,10 @@ class YamlReader {
     if (!n.IsScalar())
       fail(n, field, std::string("expected ") + type_name<T>() + ", not a list or mapping");
     T value{};
+    if constexpr (std::is_integral_v<T>) {
+      if (octal_looking_integer(n.Scalar()))
+        fail(n, field, "'" + n.Scalar() + "' has a leading zero, which yaml-cpp reads as octal; write it without");
+    }
     try {
       value = n.as<T>();
     } catch (const YAML::Exception&) {

@@ -116,6 +116,8 @@ struct Case {
   Setup setup;                         // more set-up, after the files
 };
 
+std::string substitute(std::string text, const std::string& dir);
+
 std::vector<Case> cases() {
   const std::string run = "run --out {dir}/out ";
   const std::string regress = "regress {fx}/suite.yaml --policy expert --out {dir}/out ";
@@ -1273,6 +1275,75 @@ std::vector<Case> cases() {
        [](const std::string& dir) {
          write_log(dir + "/l.db");
          exec_sql(dir + "/l.db", "UPDATE actor_state SET x = 9e999 WHERE actor_id = 'parked' AND frame_id = 5");
+       }},
+      // ---- found by the fifth hostile run (each fixed since) -------------------------------------
+      {"SumoOutputIsTheNetwork",
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:7: sumo_args: SUMO's --tripinfo-output: {dir}/net.xml is also the network"},
+       {{"s.yaml", "name: s\nnetwork: net.xml\nroutes: [" + kTrips +
+                       "]\nduration_s: 2\nego:\n  id: ego\nsumo_args: [--tripinfo-output, {dir}/net.xml]\n"}},
+       [](const std::string& dir) { fs::copy_file(substitute(kNet, dir), dir + "/net.xml"); }},
+      {"SumoOutputIsTheScenarioItself",
+       run + "{dir}/s.yaml",
+       2,
+       {"sumo_args: SUMO's --fcd-output: {dir}/s.yaml is also the scenario file"},
+       {{"s.yaml", scenario("name: s", "sumo_args: [--fcd-output={dir}/s.yaml]\n")}}},
+      {"YamlIntegerWithALeadingZero",
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:7: seed: '010' has a leading zero, which yaml-cpp reads as octal"},
+       {{"s.yaml", scenario("name: s", "seed: 010\n")}}},
+      {"SeedWithALeadingZero",
+       run + "{fx}/scenario.yaml --seed 010",
+       2,
+       {"--seed: must be an integer in [0, 2147483647] without a leading zero (it would read as octal), not `010`"}},
+      {"YamlNulByte",
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:1: (file): holds a NUL byte; a YAML file is text"},
+       {{"s.yaml", std::string("name: s\0x\n", 10) + scenario("").substr(1)}}},
+      {"MergeNegativeDistance",
+       "merge {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: scenarios[0] (bad_ok seed 1): metrics.L2@full: -1.0 is a distance, so >= 0"},
+       {{"b.json", results([](json& d) { d["scenarios"][0]["metrics"]["L2@full"] = -1.0; })}}},
+      {"MergeKeyGivenTwice",
+       "merge {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: results file: key \"policy\" is given twice in one object"},
+       {{"b.json", "{\"policy\": \"expert\", \"policy\": \"cv\", \"scenarios\": []}"}}},
+      {"MergeNameTooLongForAFile",
+       "merge {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: scenarios[0]: name: 300 bytes, longer than 238"},
+       {{"b.json", results([](json& d) { d["scenarios"][0]["name"] = std::string(300, 'n'); })}}},
+      {"LogsInfoNegativeLength",
+       "logs info {dir}/l.db",
+       2,
+       {"{dir}/l.db: corrupt log: frame id", "length -4.5 m", "out of any SUMO actor's range"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         exec_sql(dir + "/l.db", "UPDATE actor_state SET length = -4.5 WHERE frame_id = 5");
+       }},
+      {"EvalOpenSpeedBeyondAnyActor",
+       "eval-open --data {dir}/l.db --out {dir}/e --context 2 --split all",
+       2,
+       {"{dir}/l.db: corrupt log: scene 1: frame id", "speed 1e+300 m/s", "out of any SUMO actor's range"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         exec_sql(dir + "/l.db", "UPDATE actor_state SET speed = 1e300 WHERE frame_id = 5");
+       }},
+      {"NetworkTruncated",
+       run + "{dir}/s.yaml",
+       2,
+       {"SUMO could not start: Error: unexpected end of input In file '{dir}/net.xml' At line"},
+       {{"s.yaml", "name: s\nnetwork: net.xml\nroutes: [" + kTrips + "]\nduration_s: 2\nego:\n  id: ego\n"}},
+       [](const std::string& dir) {
+         const std::string net = bevsim::read_file(substitute(kNet, dir));
+         bevsim::write_file_atomic(dir + "/net.xml", net.substr(0, 11000));
        }},
   };
   if (::geteuid() != 0)  // root writes into a read-only folder anyway

@@ -204,7 +204,22 @@ TEST(CliRender, WritesFramesAndAVideo) {
   int video_frames = 0;
   for (cv::Mat f; video.read(f);) ++video_frames;
   EXPECT_EQ(video_frames, 3);
-  EXPECT_FALSE(fs::exists(out + "/.redlight_queue.tmp.mp4"));
+
+  // A second, shorter render into the same folder replaces the first one's frames: none of them
+  // stays behind, a file of the user's does, and no scratch folder is left.
+  std::ofstream(out + "/notes.txt") << "mine\n";
+  ASSERT_EQ(run_bevsim("render " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --out " + out +
+                           " --every 50 --duration 3",
+                       out + ".2.log"),
+            0)
+      << bevsim::read_file(out + ".2.log");
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(out)) left.push_back(entry.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"frame_000000.png", "notes.txt"}))
+      << "neither the frames nor the video of the first render stay";
+  for (const auto& entry : fs::directory_iterator(fs::path(out).parent_path()))
+    EXPECT_EQ(entry.path().filename().string().find("render.part-"), std::string::npos) << entry.path();
 }
 
 // Open-loop metrics of one policy on the recorded queue: every horizon, finite, growing with the
