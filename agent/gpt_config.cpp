@@ -87,9 +87,11 @@ std::optional<std::string> GptConfig::problem() const {
   if (n_layer < 1 || n_layer > 64) return bad("n_layer", "must be in [1, 64]");
   if (n_head < 1) return bad("n_head", "must be >= 1");
   if (cv_prior != 0 && cv_prior != 1) return bad("cv_prior", "must be 0 or 1");
-  if (n_embd < 1 || n_embd % n_head != 0)
-    return bad("n_embd", "must be a positive multiple of n_head");
-  if (mlp_hidden < 1) return bad("mlp_hidden", "must be >= 1");
+  // The paper preset's widths (4096 and 16384) are the largest any config needs; beyond 4x them
+  // a weight matrix alone would not fit in memory.
+  if (n_embd < 1 || n_embd > 16384 || n_embd % n_head != 0)
+    return bad("n_embd", "must be a positive multiple of n_head, at most 16384");
+  if (mlp_hidden < 1 || mlp_hidden > 65536) return bad("mlp_hidden", "must be in [1, 65536]");
   if (context_steps < 1 || context_steps > 4096)
     return bad("context_steps", "must be in [1, 4096]");
   if (!(dropout >= 0.0 && dropout < 1.0)) return bad("dropout", "must be in [0, 1)");

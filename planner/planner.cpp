@@ -45,6 +45,11 @@ std::string validate(const PlanRequest& request) {
   if (request.theta0 && !std::isfinite(*request.theta0)) return "theta0: not finite";
   if (request.v_final && !finite(*request.v_final)) return "v_final: not finite";
   if (request.a_final && !finite(*request.a_final)) return "a_final: not finite";
+  // Accelerations far beyond any vehicle's (10^4 m/s^2 is a thousand g).
+  constexpr double kMaxAccel = 1e4;
+  if (request.v_final && request.v_final->norm() > kMaxSpeed) return "v_final: faster than 1000 m/s";
+  if (request.a0 && request.a0->norm() > kMaxAccel) return "a0: beyond 1e4 m/s^2";
+  if (request.a_final && request.a_final->norm() > kMaxAccel) return "a_final: beyond 1e4 m/s^2";
   for (size_t i = 0; i < m; ++i) {
     if (!finite(request.waypoints[i])) return indexed("waypoints", i, "not finite");
     if (request.waypoints[i].cwiseAbs().maxCoeff() > kMaxCoordinate)

@@ -66,6 +66,8 @@ int regress_command(const RegressArgs& args) {
         "--update-baseline: not with --shard, since the baseline would hold only one slice");
   if (args.allow_new && args.update_baseline)
     throw Error("--allow-new: only applies when comparing, not with --update-baseline");
+  if (!args.junit.empty() && args.update_baseline)
+    throw Error("--junit: a report of the comparison, and --update-baseline compares nothing; give one of them");
   // Under mpirun each rank takes its deterministic slice; rank 0 merges and compares.
   const MpiWorld mpi = mpi_world();
   const std::vector<SuiteItem> all_items = suite.items;

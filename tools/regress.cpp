@@ -327,7 +327,8 @@ nlohmann::json merge_results(const std::vector<std::pair<std::string, nlohmann::
     if (doc.settings.is_null() != settings.is_null())
       throw Error(file + ": settings: " + (doc.settings.is_null() ? "missing, but " + first + " records them"
                                                                   : "recorded, but missing in " + first) +
-                  "; shards must come from one bevsim version's runs");
+                  "; shards must be closed-loop runs (`run`, `regress`) of one bevsim version, and "
+                  "eval-open results record no settings");
     check_same_settings(doc.settings, file, settings, first);
     if (doc.suite != suite)
       throw Error(file + ": suite: `" + doc.suite + "` differs from `" + suite + "` of " + first);

@@ -298,6 +298,8 @@ std::vector<SuiteItem> shard_items(const std::vector<SuiteItem>& items, const st
     if (used != slash) throw std::invalid_argument("index");
     count = std::stoi(spec.substr(slash + 1), &used);
     if (used != spec.size() - slash - 1) throw std::invalid_argument("count");
+  } catch (const std::out_of_range&) {
+    throw Error("--shard: `" + spec + "`: i and n must be at most 2147483647");
   } catch (const std::exception&) {
     throw Error("--shard: expected i/n with integers, e.g. 2/4, not `" + spec + "`");
   }

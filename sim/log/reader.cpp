@@ -110,6 +110,11 @@ std::int64_t scene_from_row(const Connection& c, sqlite3_stmt* s, SceneMeta& m) 
   if (m.frame_count != m.last_frame - m.first_frame + 1)
     corrupt("frame_count " + std::to_string(m.frame_count) + " does not match its frames [" +
             std::to_string(m.first_frame) + ", " + std::to_string(m.last_frame) + "]");
+  // The duration is the time from the first frame to the last: a tick per frame, within a tick.
+  if (std::fabs(m.duration_s - static_cast<double>(m.frame_count - 1) * m.dt) > m.dt)
+    corrupt("duration " + std::to_string(m.duration_s) + " s does not match its " + std::to_string(m.frame_count) +
+            " frames of " + std::to_string(m.dt) + " s");
+  if (m.seed < 0) corrupt("run.seed " + std::to_string(m.seed) + " is negative (a SUMO seed is >= 0)");
   return sqlite3_column_int64(s, 12) + m.first_frame;
 }
 

@@ -70,6 +70,7 @@ void RunInfo::validate() const {
   if (network_path.empty()) throw Error("RunInfo.network_path: empty");
   if (network_hash.empty()) throw Error("RunInfo.network_hash: empty");
   if (!std::isfinite(dt) || dt <= 0.0) throw Error("RunInfo.dt: must be finite and > 0 s");
+  if (seed < 0) throw Error("RunInfo.seed: must be >= 0 (a SUMO seed)");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -275,6 +275,10 @@ ResultsDocument results_from_json(const nlohmann::json& doc, const std::string& 
                   (named ? " (scenario " + s.at("name").get<std::string>() + ")" : ""));
     }
     const ScenarioResult& r = out.scenarios.back();
+    if (!out.policy.empty() && !r.policy.empty() && r.policy != out.policy)
+      throw Error(entry + ": policy: `" + r.policy + "` differs from the file's `" + out.policy + "`");
+    if (r.status == "ok" && !r.error.empty())
+      throw Error(entry + ": error: \"" + r.error + "\" on a scenario whose status is ok");
     const auto [it, added] = index_of.emplace(std::make_pair(r.name, r.seed), i);
     if (!added)
       throw Error(entry + ": scenario " + r.name + " seed " + std::to_string(r.seed) +

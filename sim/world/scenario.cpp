@@ -285,7 +285,10 @@ EgoSpec read_ego(const Reader& parent) {
   if (!has_route && !has_od) {
     if (!r.has("id")) r.fail("ego", "give `id:` of a vehicle in the routes, or `route:`, or `from:`/`to:`");
     ego.existing = true;
-    if (r.has("depart_s") || r.has("type")) r.fail("ego", "`depart_s`/`type` only apply when bevsim adds the ego");
+    for (const char* key : {"depart_s", "type", "depart_lane", "depart_speed"})
+      if (r.has(key))
+        r.fail(r.at(key), std::string("ego.") + key,
+               "only applies when bevsim adds the ego (`route:` or `from:`/`to:`); the routes file departs this one");
   }
   return ego;
 }

@@ -81,7 +81,9 @@ TEST(GptConfig, YamlErrorsGiveFileLineFieldWhy) {
   EXPECT_EQ(error_of("preset: tiny\n\nn_layer: three\n"),
             "model.yaml:3: n_layer: expected an integer, got 'three'");
   EXPECT_EQ(error_of("preset: tiny\nn_head: 3\n"),
-            "model.yaml:1: n_embd: must be a positive multiple of n_head");
+            "model.yaml:1: n_embd: must be a positive multiple of n_head, at most 16384");
+  // Widths no machine could hold are refused before libtorch tries to allocate them.
+  EXPECT_EQ(error_of("preset: tiny\nmlp_hidden: 2000000000\n"), "model.yaml:2: mlp_hidden: must be in [1, 65536]");
   EXPECT_EQ(error_of("preset: tiny\ndropout: 1.5\n"), "model.yaml:2: dropout: must be in [0, 1)");
   EXPECT_EQ(error_of("preset: giant\n"),
             "model.yaml:1: preset: unknown preset 'giant' (expected tiny, small or paper)");

@@ -568,7 +568,10 @@ std::vector<Case> cases() {
        regress + "--baseline {dir}/b.json",
        2,
        {"{dir}/b.json: policy: the baseline is of policy `cv`, this run of `expert`"},
-       {{"b.json", results([](json& d) { d["policy"] = "cv"; })}}},
+       {{"b.json", results([](json& d) {
+           d["policy"] = "cv";
+           for (json& scenario : d["scenarios"]) scenario["policy"] = "cv";
+         })}}},
       {"BaselineOtherSuite",
        regress + "--baseline {dir}/b.json",
        2,
@@ -764,6 +767,7 @@ std::vector<Case> cases() {
        {{"b.json", results([](json& d) {
            d["policy"] = "idm";
            d["scenarios"][0]["name"] = "other";
+           for (json& scenario : d["scenarios"]) scenario["policy"] = "idm";
          })}}},
       {"MergeOtherSettings",
        "merge {dir}/a.json {dir}/b.json --out {dir}/m.json",
@@ -1344,6 +1348,63 @@ std::vector<Case> cases() {
        [](const std::string& dir) {
          const std::string net = bevsim::read_file(substitute(kNet, dir));
          bevsim::write_file_atomic(dir + "/net.xml", net.substr(0, 11000));
+       }},
+      // ---- found by the sixth hostile run (each fixed since) -------------------------------------
+      {"JunitBesideUpdateBaseline",
+       regress + "--baseline {dir}/b.json --update-baseline --junit {dir}/j.xml",
+       2,
+       {"--junit: a report of the comparison, and --update-baseline compares nothing"}},
+      {"EgoDepartSpeedOnAVehicleOfTheRoutes",
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:7: ego.depart_speed: only applies when bevsim adds the ego"},
+       {{"s.yaml", scenario("name: s", "  depart_speed: \"0\"\n")}}},
+      {"PlanFinalSpeedBeyondAnyVehicle",
+       "plan --in {dir}/p.json",
+       2,
+       {"{dir}/p.json: v_final: faster than 1000 m/s"},
+       {{"p.json", R"({"initial": {"x": 0, "y": 0, "vx": 1, "vy": 0}, "waypoints": [[1, 0], [2, 0]], "dt": 0.1,
+                      "final": {"vx": 1e200, "vy": 0}})"}}},
+      {"PlanInitialAccelBeyondAnyVehicle",
+       "plan --in {dir}/p.json",
+       2,
+       {"{dir}/p.json: a0: beyond 1e4 m/s^2"},
+       {{"p.json", R"({"initial": {"x": 0, "y": 0, "vx": 1, "vy": 0, "ax": 1e300, "ay": 0}, "waypoints": [[1, 0]],
+                      "dt": 0.1})"}}},
+      {"ShardCountBeyondAnInt",
+       run + "{fx}/scenario.yaml --shard 1/2147483648",
+       2,
+       {"--shard: `1/2147483648`: i and n must be at most 2147483647"}},
+      {"MergeScenarioOfAnotherPolicy",
+       "merge {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: scenarios[0]: policy: `gpt` differs from the file's `expert`"},
+       {{"b.json", results([](json& d) { d["scenarios"][0]["policy"] = "gpt"; })}}},
+      {"MergeOkScenarioWithAnError",
+       "merge {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: scenarios[0]: error: \"boom\" on a scenario whose status is ok"},
+       {{"b.json", results([](json& d) {
+           d["scenarios"][0]["status"] = "ok";
+           d["scenarios"][0]["error"] = "boom";
+         })}}},
+      {"LogsInfoSceneDurationOffItsFrames",
+       "logs info {dir}/l.db",
+       2,
+       {"{dir}/l.db: corrupt log: scene 1: duration 1000000.000000 s does not match its"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         exec_sql(dir + "/l.db", "UPDATE scene SET duration = 1e6");
+       }},
+      {"LogsInfoNegativeSeed",
+       "logs info {dir}/l.db",
+       2,
+       {"{dir}/l.db: corrupt log: scene 1: run.seed -5 is negative"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         exec_sql(dir + "/l.db", "UPDATE run SET seed = -5");
        }},
   };
   if (::geteuid() != 0)  // root writes into a read-only folder anyway

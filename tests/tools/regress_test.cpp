@@ -91,6 +91,7 @@ TEST(RegressGate, ABaselineThatCannotGateIsAnError) {
       std::string::npos);
   EXPECT_NE(with([](nlohmann::json& b) {
               b["policy"] = "cv";
+              for (auto& scenario : b["scenarios"]) scenario["policy"] = "cv";
             }).find("baseline: policy: the baseline is of policy `cv`"),
             std::string::npos);
   EXPECT_NE(with([](nlohmann::json& b) { b["suite"] = "other"; }).find("baseline: suite:"),
@@ -217,6 +218,7 @@ TEST(Merge, ShardsJoinInSuiteOrderAndDuplicatesAreRefused) {
             std::string::npos);
   auto other_policy = s2;
   other_policy["policy"] = "cv";
+  for (auto& scenario : other_policy["scenarios"]) scenario["policy"] = "cv";
   EXPECT_NE(error_of([&] {
               merge_results({{"s1.json", s1}, {"s2.json", other_policy}});
             }).find("s2.json: policy: `cv` differs from `idm` of s1.json"),

@@ -245,7 +245,7 @@ TEST(Log, ReopeningAppends) {
   const Recording a = make_recording(30, 5, 3);
   Recording b = make_recording(40, 8, 4, 0.0);
   b.run.scenario = "roundabout";
-  b.run.seed = -7;
+  b.run.seed = 7;
   {
     LogWriter w = LogWriter::open(path);
     write_run(w, a, {{"ego", 0, 29}});
@@ -259,7 +259,7 @@ TEST(Log, ReopeningAppends) {
   ASSERT_EQ(metas.size(), 3u);
   EXPECT_EQ(metas[0].scenario, "merge-03");
   EXPECT_EQ(metas[1].scenario, "roundabout");
-  EXPECT_EQ(metas[1].seed, -7);
+  EXPECT_EQ(metas[1].seed, 7);
   EXPECT_NE(metas[0].run_id, metas[1].run_id);
   EXPECT_LT(metas[0].id, metas[1].id);
   expect_same_frames(reader.read_scene_frames(metas[0].id), expected_view(a, "ego", 0, 29), "a");
