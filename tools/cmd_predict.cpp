@@ -226,14 +226,6 @@ void publish(const std::string& scratch, const std::string& out, const std::stri
   if (ec) throw Error(out + ": cannot move the prediction into place: " + ec.message());
 }
 
-// Removes a folder when it goes out of scope, however the command ends.
-struct ScratchFolder {
-  std::string path;
-  ~ScratchFolder() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 // The mean of every key over the scenes, per method.
 nlohmann::json summarize(const nlohmann::json& scenes) {
@@ -261,9 +253,8 @@ int predict_command(const PredictArgs& args) {
   files.push_back({"--out's prediction.json", args.out + "/prediction.json", true});
   check_distinct_files(files);
   prepare_output_dir(args.out, "--out");
-  remove_stale_parts(args.out);
-  const std::string scratch = part_folder(args.out);
-  const ScratchFolder removed_at_exit{scratch};
+  const PartFolder part(args.out, "--out");
+  const std::string& scratch = part.path();
   prepare_output_dir(scratch + "/strips", "--out");
   if (args.video) prepare_output_dir(scratch + "/videos", "--out");
 

@@ -35,16 +35,8 @@ int render_command(const RenderArgs& args) {
   std::error_code ec;
   // Frames and video are made in a scratch folder next to --out and replace an earlier render's
   // at the end: no frame of another run stays behind, and a killed render leaves the old one.
-  remove_stale_parts(args.out);
-  const std::string scratch = part_folder(args.out);
-  prepare_output_dir(scratch, "--out");
-  struct RemovedAtExit {
-    std::string path;
-    ~RemovedAtExit() {
-      std::error_code rm;
-      fs::remove_all(path, rm);
-    }
-  } const scratch_removed{scratch};
+  const PartFolder part(args.out, "--out");
+  const std::string& scratch = part.path();
 
   RunOptions options;
   options.duration_s = args.duration_s;

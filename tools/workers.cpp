@@ -347,4 +347,14 @@ int remove_stale_parts(const std::string& out) {
   return removed;
 }
 
+PartFolder::PartFolder(const std::string& out, const std::string& what) : path_(part_folder(out)) {
+  remove_stale_parts(out);
+  prepare_output_dir(path_, what);
+}
+
+PartFolder::~PartFolder() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
 }  // namespace bevsim::tools

@@ -102,4 +102,19 @@ std::string part_folder(const std::string& out);
 // they may be anybody's. Returns how many it removed.
 int remove_stale_parts(const std::string& out);
 
+// This process's part folder for `out`, made empty when it is created (after removing those of
+// dead processes) and removed with everything left in it when it goes out of scope, however the
+// command ends. For outputs that are made aside and moved into place when whole.
+class PartFolder {
+ public:
+  PartFolder(const std::string& out, const std::string& what);
+  ~PartFolder();
+  PartFolder(const PartFolder&) = delete;
+  PartFolder& operator=(const PartFolder&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
 }  // namespace bevsim::tools

@@ -53,12 +53,12 @@ class DocumentStarts final : public YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
-// The line where a second YAML document starts, or 0 when the file holds one (or the rest does
-// not parse). Parses at most two documents: yaml-cpp 0.7's LoadAll never ends on some broken
+// The line where a second YAML document of `text` starts, or 0 when it holds one (or the rest
+// does not parse). Parses at most two documents: yaml-cpp 0.7's LoadAll never ends on some broken
 // input (a lone `,` after a document makes it add empty documents forever; fixed upstream in
 // jbeder/yaml-cpp#1319), so the count stops at the second.
-int second_document_line(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+int second_document_line(const std::string& text) {
+  std::istringstream in(text);
   try {
     YAML::Parser parser(in);
     DocumentStarts starts;
@@ -119,25 +119,25 @@ YAML::Node load_yaml_file(const std::string& path) {
   if (fs::is_directory(path, ec)) throw Error(path + ": is a folder, not a YAML file");
   // A device or a pipe (/dev/stdin, a FIFO) would block the read.
   if (!fs::is_regular_file(path, ec)) throw Error(path + ": not a regular file");
+  // Read once; parsed from memory below.
+  const std::string text = read_file(path);
   // yaml-cpp reports a NUL byte on the wrong line, as a bad hex number.
-  if (const std::string text = read_file(path); text.find('\0') != std::string::npos)
-    throw Error(path + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find('\0')), '\n')) +
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    throw Error(path + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n')) +
                 ": (file): holds a NUL byte; a YAML file is text");
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
     throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": (syntax): nested " +
                 std::to_string(e.depth()) +
                 " levels deep, past yaml-cpp's limit; a bevsim file needs a few");
   } catch (const YAML::ParserException& e) {
     throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": (syntax): " + e.msg);
-  } catch (const YAML::BadFile&) {
-    throw Error(path + ": cannot read file");
   }
   if (!root.IsDefined() || root.IsNull()) throw Error(path + ":1: (file): empty document");
-  // LoadFile reads the first document only; the rest of a multi-document file would be ignored.
-  if (const int second = second_document_line(path); second > 0)
+  // Load reads the first document only; the rest of a multi-document file would be ignored.
+  if (const int second = second_document_line(text); second > 0)
     throw Error(path + ":" + std::to_string(second) +
                 ": (file): holds more than one YAML document (a `---`, or text after the end of "
                 "the first); a bevsim file holds one");
