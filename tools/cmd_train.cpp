@@ -92,6 +92,12 @@ void truncate_curves(const std::string& csv_path, std::int64_t step) {
   write_file_atomic(csv_path, kept);
 }
 
+// The curves of model.pt are model.train.csv. --out must end in .pt so that two checkpoints never
+// share a curves file (model.pt and model.ckpt would both have written model.train.csv).
+std::string curves_path(const std::string& out) {
+  return out.substr(0, out.size() - std::char_traits<char>::length(".pt")) + ".train.csv";
+}
+
 int train_command(const TrainArgs& args) {
   // SIGINT/SIGTERM from here on stop at the next step boundary, with a checkpoint.
   const StopSignals stop;
@@ -100,13 +106,13 @@ int train_command(const TrainArgs& args) {
   std::vector<NamedPath> files = {
       {"--out", args.out, true},
       {"--export", args.export_path, true},
-      {"the curves file", std::filesystem::path(args.out).replace_extension(".train.csv").string(), true},
+      {"the curves file", curves_path(args.out), true},
       {"--config", args.config}};
   for (const std::string& log : split_commas(args.data)) files.push_back({"--data", log});
   check_distinct_files(files);
   prepare_output_file(args.out, "--out");
   if (!args.export_path.empty()) prepare_output_file(args.export_path, "--export");
-  const std::string csv_path = std::filesystem::path(args.out).replace_extension(".train.csv").string();
+  const std::string csv_path = curves_path(args.out);
   for (const std::string& path : {args.out, csv_path, args.export_path})
     if (!path.empty()) remove_stale_temporaries(path);
 
@@ -252,7 +258,7 @@ constexpr long long kMaxSteps = 1000000000000LL;
 const char* const kTrainFooter =
     "SIGINT or SIGTERM stops at the next step: train saves a checkpoint, prints the step and exits 0\n"
     "(a second signal stops at once; the last checkpoint stays valid, as each is written\n"
-    "atomically). `--resume` continues from --out and trims <out>.train.csv to the checkpoint's\n"
+    "atomically). `--resume` continues from --out and trims NAME.train.csv to the checkpoint's\n"
     "step, so the curves have one row per step.";
 
 const CommandRegistration registration(
@@ -266,7 +272,13 @@ const CommandRegistration registration(
       // dropped without a word.
       app.add_option("--config", args->config, "model YAML: `preset:` plus overrides of any field")
           ->excludes(preset);
-      app.add_option("--out,-o", args->out, "checkpoint (written atomically; curves go to <out>.train.csv)")
+      app.add_option("--out,-o", args->out, "checkpoint NAME.pt (written atomically; curves go to NAME.train.csv)")
+          ->check(CLI::Validator(
+              [](const std::string& out) {
+                const bool pt = out.size() > 3 && out.compare(out.size() - 3, 3, ".pt") == 0 && out[out.size() - 4] != '/';
+                return pt ? std::string() : "`" + out + "` does not end in .pt (its curves go to NAME.train.csv)";
+              },
+              "NAME.pt"))
           ->capture_default_str();
       app.add_option("--steps", args->steps, "train until this optimizer step")
           ->check(int_range(1, kMaxSteps))->capture_default_str();

@@ -133,6 +133,7 @@ std::vector<RunEvent> events_from_json(const nlohmann::json& events) {
       out.push_back({string_field(e, "type", ""), number_field(e, "t", 0.0),
                      string_field(e, "actor", ""), string_field(e, "detail", ""),
                      number_field(e, "x", 0.0), number_field(e, "y", 0.0)});
+      if (out.back().t < 0.0) bad_field("t", "a time >= 0 (seconds since the scenario started)", e.at("t"));
     } catch (const Error& err) {
       throw Error(where + "." + err.what());
     }
@@ -171,6 +172,10 @@ ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
     if (!j.at("ticks").is_number_integer() || j.at("ticks").get<long>() < 0)
       bad_field("ticks", "an integer >= 0", j.at("ticks"));
     r.ticks = j.at("ticks").get<long>();
+    // A scenario runs at least one tick (duration_s >= step_length_s), so an ok entry with none
+    // was not made by a run.
+    if (r.ticks == 0 && r.status == "ok")
+      throw Error("ticks: 0 on an ok scenario (an ok run has at least one tick; status \"failed\" if it stopped early)");
   }
   r.ego_distance_m = number_field(j, "ego_distance_m", 0.0);
   if (r.ego_distance_m < 0.0) bad_field("ego_distance_m", "a distance >= 0", j.at("ego_distance_m"));

@@ -318,20 +318,21 @@ TEST(CliEvalOpen, MaxSamplesIsASeededSampleAcrossScenes) {
 TEST(CliTrain, ResumeContinuesExactlyAsAnUninterruptedRun) {
   const std::string db = recorded_log();
   const std::string a = tmp("train-a/model.pt"), b = tmp("train-b/model.pt");
+  const std::string a_weights = tmp("train-a/weights.pt"), b_weights = tmp("train-b/weights.pt");
   const std::string common = " --data " + db + " --preset tiny --val-every 1000 --save-every 1000 --log-every 1 --stride 10";
-  ASSERT_EQ(run_bevsim("train" + common + " --out " + a + " --steps 6 --export " + a + ".w", a + ".log"), 0)
+  ASSERT_EQ(run_bevsim("train" + common + " --out " + a + " --steps 6 --export " + a_weights, a + ".log"), 0)
       << bevsim::read_file(a + ".log");
   ASSERT_EQ(run_bevsim("train" + common + " --out " + b + " --steps 3", b + ".log"), 0) << bevsim::read_file(b + ".log");
-  ASSERT_EQ(run_bevsim("train" + common + " --out " + b + " --steps 6 --resume --export " + b + ".w", b + ".2.log"), 0)
+  ASSERT_EQ(run_bevsim("train" + common + " --out " + b + " --steps 6 --resume --export " + b_weights, b + ".2.log"), 0)
       << bevsim::read_file(b + ".2.log");
   EXPECT_NE(bevsim::read_file(b + ".2.log").find("resuming"), std::string::npos);
-  EXPECT_EQ(bevsim::read_file(a + ".w"), bevsim::read_file(b + ".w")) << "resumed weights differ";
+  EXPECT_EQ(bevsim::read_file(a_weights), bevsim::read_file(b_weights)) << "resumed weights differ";
   // The curves: one train row per step, in one CSV next to the checkpoint.
   const std::string csv = bevsim::read_file(tmp("train-b/model.train.csv"));
   EXPECT_NE(csv.find("\n6,train,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n3,train,"), std::string::npos) << csv;
   // A weights-only export cannot be resumed from, and says so.
-  EXPECT_EQ(run_bevsim("train" + common + " --out " + a + ".w --steps 8 --resume", a + ".3.log"), 2);
+  EXPECT_EQ(run_bevsim("train" + common + " --out " + a_weights + " --steps 8 --resume", a + ".3.log"), 2);
   EXPECT_NE(bevsim::read_file(a + ".3.log").find("weights-only"), std::string::npos)
       << bevsim::read_file(a + ".3.log");
   // The uninterrupted run's curves: one train row for each of the 6 steps, once, with a finite
