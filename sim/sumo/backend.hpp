@@ -253,17 +253,34 @@ class Backend final : public SumoBackend {
     Frame f;
     f.t = time();
     call("snapshot", [&] {
-      const std::vector<std::string> ids = sumo_api::Vehicle::getIDList();
-      f.actors.reserve(ids.size());
-      for (const std::string& id : ids) {
-        if (id == scenario_.ego.id) {
-          f.ego = read_vehicle(id);
+      const std::vector<std::string> vehicles = sumo_api::Vehicle::getIDList();
+      const std::vector<std::string> persons = sumo_api::Person::getIDList();
+      refresh_known(vehicles, known_vehicles_, [&](const std::string& id) {
+        const auto& [length, width] = vehicle_geometry(id);
+        return KnownActor{id, kinds_.at(id), length, width};
+      });
+      refresh_known(persons, known_persons_, [&](const std::string& id) {
+        const auto& [length, width] = person_geometry(id);
+        return KnownActor{id, ActorKind::pedestrian, length, width};
+      });
+      f.actors.reserve(vehicles.size() + persons.size());
+      for (const KnownActor& known : known_vehicles_) {
+        if (known.id == scenario_.ego.id) {
+          f.ego = read_vehicle(known);
         } else {
-          f.actors.push_back(read_vehicle(id));
+          f.actors.push_back(read_vehicle(known));
         }
       }
-      for (const std::string& id : sumo_api::Person::getIDList()) f.actors.push_back(read_person(id));
-      std::sort(f.actors.begin(), f.actors.end(), [](const Actor& a, const Actor& b) { return a.id < b.id; });
+      const std::ptrdiff_t persons_from = static_cast<std::ptrdiff_t>(f.actors.size());
+      for (const KnownActor& known : known_persons_) f.actors.push_back(read_person(known));
+      // Frames list actors by id. SUMO keeps vehicles and persons in maps by id, so each list
+      // comes sorted and a merge is enough; a sort stays for a SUMO that does otherwise.
+      const auto by_id = [](const Actor& a, const Actor& b) { return a.id < b.id; };
+      const auto split = f.actors.begin() + persons_from;
+      if (std::is_sorted(f.actors.begin(), split, by_id) && std::is_sorted(split, f.actors.end(), by_id))
+        std::inplace_merge(f.actors.begin(), split, f.actors.end(), by_id);
+      else
+        std::sort(f.actors.begin(), f.actors.end(), by_id);
       read_signals(f.signals);
     });
     if (!ego_present_) f.ego.id = scenario_.ego.id;
@@ -357,49 +374,84 @@ class Backend final : public SumoBackend {
     return it->second;
   }
 
-  Actor read_vehicle(const std::string& id) const {
-    Actor a;
-    a.id = id;
-    const auto& [length, width] = vehicle_geometry(id);
-    a.kind = kinds_.at(id);
-    a.length = length;
-    a.width = width;
-    const libsumo::TraCIPosition p = sumo_api::Vehicle::getPosition(id);
-    a.pose = pose_from_sumo(p.x, p.y, sumo_api::Vehicle::getAngle(id), length);
-    a.speed = sumo_api::Vehicle::getSpeed(id);
-    a.accel = sumo_api::Vehicle::getAcceleration(id);
-    return a;
-  }
+  // What never changes for an actor, kept for the ids of the last snapshot.
+  struct KnownActor {
+    std::string id;
+    ActorKind kind = ActorKind::vehicle;
+    double length = 0.0, width = 0.0;
+  };
 
-  Actor read_person(const std::string& id) const {
-    Actor a;
-    a.id = id;
-    a.kind = ActorKind::pedestrian;
-    std::tie(a.length, a.width) = person_geometry(id);
-    const libsumo::TraCIPosition p = sumo_api::Person::getPosition(id);
-    a.pose = pose_from_sumo(p.x, p.y, sumo_api::Person::getAngle(id), a.length);
-    a.speed = sumo_api::Person::getSpeed(id);
-    return a;
-  }
-
-  void read_signals(std::vector<SignalState>& out) const {
-    std::map<std::string, std::string> state_of_tls;
-    for (const ControlledLane& lane : controlled_) {
-      auto it = state_of_tls.find(lane.tls_id);
-      if (it == state_of_tls.end())
-        it = state_of_tls.emplace(lane.tls_id, sumo_api::TrafficLight::getRedYellowGreenState(lane.tls_id)).first;
-      const std::string& state = it->second;
-      // The most permissive link wins: green > yellow > red (see SignalState).
-      int best = -1;
-      for (int index : lane.link_indices) {
-        if (index < 0 || index >= static_cast<int>(state.size())) continue;
-        const char c = state[static_cast<std::size_t>(index)];
-        const int rank = (c == 'G' || c == 'g' || c == 'o' || c == 'O') ? 2 : (c == 'y' || c == 'Y') ? 1 : 0;
-        best = std::max(best, rank);
-      }
-      if (best < 0) continue;
-      out.push_back({lane.lane_id, best == 2 ? SignalColor::green : best == 1 ? SignalColor::yellow : SignalColor::red});
+  // Makes `known` hold the actors of `ids`, in their order. Both lists come sorted from SUMO, so
+  // one walk beside the last snapshot's list finds every id that stayed, and only new ids are
+  // looked up (`lookup`). Unsorted lists are still right, only slower.
+  template <class Lookup>
+  void refresh_known(const std::vector<std::string>& ids, std::vector<KnownActor>& known, Lookup&& lookup) const {
+    known_scratch_.clear();
+    auto old = known.begin();
+    for (const std::string& id : ids) {
+      while (old != known.end() && old->id < id) ++old;
+      if (old != known.end() && old->id == id)
+        known_scratch_.push_back(std::move(*old++));
+      else
+        known_scratch_.push_back(lookup(id));
     }
+    known.swap(known_scratch_);
+  }
+
+  Actor read_vehicle(const KnownActor& known) const {
+    Actor a;
+    a.id = known.id;
+    a.kind = known.kind;
+    a.length = known.length;
+    a.width = known.width;
+    const libsumo::TraCIPosition p = sumo_api::Vehicle::getPosition(known.id);
+    a.pose = pose_from_sumo(p.x, p.y, sumo_api::Vehicle::getAngle(known.id), known.length);
+    a.speed = sumo_api::Vehicle::getSpeed(known.id);
+    a.accel = sumo_api::Vehicle::getAcceleration(known.id);
+    return a;
+  }
+
+  Actor read_person(const KnownActor& known) const {
+    Actor a;
+    a.id = known.id;
+    a.kind = ActorKind::pedestrian;
+    a.length = known.length;
+    a.width = known.width;
+    const libsumo::TraCIPosition p = sumo_api::Person::getPosition(known.id);
+    a.pose = pose_from_sumo(p.x, p.y, sumo_api::Person::getAngle(known.id), a.length);
+    a.speed = sumo_api::Person::getSpeed(known.id);
+    return a;
+  }
+
+  // The signal state of every controlled lane. It is worked out again only when a traffic
+  // light's state string changed since the last snapshot.
+  void read_signals(std::vector<SignalState>& out) const {
+    bool changed = signals_.empty() && !controlled_.empty();
+    for (std::size_t i = 0; i < tls_ids_.size(); ++i) {
+      std::string state = sumo_api::TrafficLight::getRedYellowGreenState(tls_ids_[i]);
+      if (state != tls_states_[i]) {
+        tls_states_[i] = std::move(state);
+        changed = true;
+      }
+    }
+    if (changed) {
+      signals_.clear();
+      for (std::size_t lane = 0; lane < controlled_.size(); ++lane) {
+        const std::string& state = tls_states_[tls_of_lane_[lane]];
+        // The most permissive link wins: green > yellow > red (see SignalState).
+        int best = -1;
+        for (int index : controlled_[lane].link_indices) {
+          if (index < 0 || index >= static_cast<int>(state.size())) continue;
+          const char c = state[static_cast<std::size_t>(index)];
+          const int rank = (c == 'G' || c == 'g' || c == 'o' || c == 'O') ? 2 : (c == 'y' || c == 'Y') ? 1 : 0;
+          best = std::max(best, rank);
+        }
+        if (best < 0) continue;
+        signals_.push_back({controlled_[lane].lane_id,
+                            best == 2 ? SignalColor::green : best == 1 ? SignalColor::yellow : SignalColor::red});
+      }
+    }
+    out = signals_;
   }
 
   void place(const std::string& id, const Pose& centre, double length) {
@@ -433,7 +485,15 @@ class Backend final : public SumoBackend {
     }
   }
 
-  void read_road_map() { read_road_map_from_sumo(map_, controlled_); }
+  void read_road_map() {
+    read_road_map_from_sumo(map_, controlled_);
+    for (const ControlledLane& lane : controlled_) {
+      const auto at = std::find(tls_ids_.begin(), tls_ids_.end(), lane.tls_id);
+      tls_of_lane_.push_back(static_cast<std::size_t>(at - tls_ids_.begin()));
+      if (at == tls_ids_.end()) tls_ids_.push_back(lane.tls_id);
+    }
+    tls_states_.resize(tls_ids_.size());
+  }
 
   void add_ego() {
     const EgoSpec& ego = scenario_.ego;
@@ -490,6 +550,11 @@ class Backend final : public SumoBackend {
   mutable std::map<std::string, std::pair<double, double>> geometry_;
   mutable std::map<std::string, ActorKind> kinds_;
   mutable std::map<std::string, std::pair<double, double>> person_geometry_;  // persons' ids are their own
+  mutable std::vector<KnownActor> known_vehicles_, known_persons_, known_scratch_;
+  std::vector<std::string> tls_ids_;             // the traffic lights that control a lane
+  std::vector<std::size_t> tls_of_lane_;         // per controlled_ lane: its index in tls_ids_
+  mutable std::vector<std::string> tls_states_;  // per tls_ids_: the last state string read
+  mutable std::vector<SignalState> signals_;     // what tls_states_ mean for controlled_
   long ticks_ = 0;
   bool ego_present_ = false;
 };
