@@ -48,6 +48,7 @@ target_compile_definitions(bevsim_options INTERFACE
 if(BEVSIM_SANITIZE)
   target_compile_options(bevsim_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(bevsim_options INTERFACE -fsanitize=address,undefined)
+  target_compile_definitions(bevsim_options INTERFACE BEVSIM_SANITIZED)
 endif()
 # libFuzzer's coverage instrumentation on the project's code; the fuzz executables link libFuzzer
 # itself (tests/fuzz/CMakeLists.txt). The sanitizer runtime provides the instrumentation's hooks

@@ -67,8 +67,9 @@ CheckpointFile read_checkpoint_file(const std::string& path) {
   const std::size_t body = r.pos();
   const std::string stored_hash(r.take(16, "checksum"), 16);
   if (r.pos() != bytes.size()) throw Error(path + ": corrupt checkpoint (trailing bytes)");
-  if (fnv1a_hex(bytes.substr(0, body)) != stored_hash)
-    throw Error(path + ": corrupt checkpoint (checksum mismatch)");
+  const std::uint64_t body_hash = fnv1a(std::string_view(bytes).substr(0, body));
+  if (hex16(body_hash) != stored_hash) throw Error(path + ": corrupt checkpoint (checksum mismatch)");
+  file.file_hash = hex16(fnv1a(stored_hash, body_hash));  // one pass for both hashes
   file.config = gpt_config_from_json(config_json, path);
   if (file.step < 0) throw Error(path + ": corrupt checkpoint (negative step)");
   return file;

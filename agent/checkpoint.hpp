@@ -24,6 +24,7 @@ struct CheckpointFile {
   GptConfig config;
   std::int64_t step = 0;
   std::string payload;  // the torch archive
+  std::string file_hash;  // fnv1a_hex of the whole file, as file_hash(path) gives it
 };
 
 // Reads and checks a checkpoint (magic, version, checksum, config); throws bevsim::Error naming

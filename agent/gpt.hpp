@@ -172,6 +172,9 @@ class GptModel {
 
   const GptConfig& config() const;
   std::int64_t parameter_count() const;
+  // fnv1a_hex of the checkpoint file it was loaded from (what file_hash(path) gives); empty for
+  // a created model.
+  const std::string& file_hash() const;
 
   // Forgets the context: the next `decide` is step 1 of a new episode.
   void reset();

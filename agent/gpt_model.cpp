@@ -86,6 +86,7 @@ GptModel GptModel::load(const std::string& path, const GptRuntime& runtime,
   }
   // Every weight is overwritten from the file, so the random init is skipped.
   GptModel model = create_network(file.config, runtime, /*random_init=*/false);
+  model.impl_->file_hash = file.file_hash;
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(file.payload.data(), file.payload.size());
@@ -102,6 +103,7 @@ GptModel GptModel::load(const std::string& path, const GptRuntime& runtime,
 }
 
 const GptConfig& GptModel::config() const { return impl_->config; }
+const std::string& GptModel::file_hash() const { return impl_->file_hash; }
 
 std::int64_t GptModel::parameter_count() const {
   std::int64_t n = 0;

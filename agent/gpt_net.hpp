@@ -382,6 +382,7 @@ using namespace detail;
 
 struct GptModel::Impl {
   GptConfig config;
+  std::string file_hash;  // of the checkpoint it was loaded from
   torch::Device device{torch::kCPU};
   BevGpt net{nullptr};
 

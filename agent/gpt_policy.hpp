@@ -43,6 +43,7 @@ class GptPolicy final : public Policy {
   // Loads the checkpoint; throws bevsim::Error naming the file for a missing or bad one.
   explicit GptPolicy(const std::string& checkpoint_path, const GptRuntime& runtime = {});
   std::string name() const override { return "gpt"; }
+  std::string model_hash() const override { return model_.file_hash(); }
   void begin_run(const RoadMap& map) override;
   Decision decide(const PolicyInput& input) override;
 

@@ -75,7 +75,8 @@ int regress_command(const RegressArgs& args) {
     suite.items = shard_items(suite.items, std::to_string(mpi.rank + 1) + "/" + std::to_string(mpi.size));
   const ToleranceTable tolerances = args.tolerance.empty() ? ToleranceTable{} : load_tolerances(args.tolerance);
   check_policy_options(args.policy, 1);
-  const std::string policy_name = make_policy(args.policy, args.device)->name();
+  const std::unique_ptr<Policy> policy = make_policy(args.policy, args.device);
+  const std::string policy_name = policy->name();
   // Everything that can be refused is refused before the suite runs; no output may be an input.
   std::vector<NamedPath> files = {{"--baseline", args.baseline, args.update_baseline},
                                   {"--junit", args.junit, true},
@@ -107,7 +108,7 @@ int regress_command(const RegressArgs& args) {
   workers.timeout_s = args.timeout_s;
   // An MPI rank is a process of its own already: no forked workers (MPI and fork() mix badly).
   workers.in_process = mpi.size > 1 && args.jobs == 1;
-  std::vector<ScenarioResult> results = run_suite(suite.items, args.policy, args.device, options, workers);
+  std::vector<ScenarioResult> results = run_suite(suite.items, *policy, args.policy, args.device, options, workers);
   if (mpi.size > 1) {
     nlohmann::json mine = nlohmann::json::array();
     for (const ScenarioResult& r : results) mine.push_back(to_json(r, /*with_paths=*/true));
@@ -123,7 +124,7 @@ int regress_command(const RegressArgs& args) {
     suite.items = all_items;
     std::printf("regress: merged the results of %d MPI ranks\n", mpi.size);
   }
-  const int failed = write_run_outputs(args.out, suite, policy_name, results, options, "regress", args.policy,
+  const int failed = write_run_outputs(args.out, suite, *policy, results, options, "regress", args.policy,
                                        wall_start);
   const nlohmann::json current = read_json_file(args.out + "/results.json", "results file");
   if (args.update_baseline) {

@@ -49,15 +49,15 @@ int run_command(const RunArgs& args) {
   options.background = background_override(args.background);
 
   if (!args.shard.empty()) suite.items = shard_items(suite.items, args.shard);
-  const std::string policy_name = make_policy(args.policy, args.device)->name();  // fails early on a bad name
+  const std::unique_ptr<Policy> policy = make_policy(args.policy, args.device);  // fails early on a bad name
   prepare_output_dir(args.out, "--out");
   check_output_names(args.out, suite);
   WorkerOptions workers;
   workers.jobs = args.jobs;
   workers.timeout_s = args.timeout_s;
   workers.in_process = args.gui;
-  const std::vector<ScenarioResult> results = run_suite(suite.items, args.policy, args.device, options, workers);
-  const int failed = write_run_outputs(args.out, suite, policy_name, results, options, "run", args.policy, wall_start);
+  const std::vector<ScenarioResult> results = run_suite(suite.items, *policy, args.policy, args.device, options, workers);
+  const int failed = write_run_outputs(args.out, suite, *policy, results, options, "run", args.policy, wall_start);
   // The scenarios' checks are reported here; `regress` gates on them.
   for (const std::string& f : failed_checks(results)) std::fprintf(stderr, "run: check failed: %s\n", f.c_str());
   return failed > 0 ? 2 : 0;

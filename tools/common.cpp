@@ -122,7 +122,7 @@ nlohmann::json results_document(const std::string& suite, const std::string& pol
   return doc;
 }
 
-int write_run_outputs(const std::string& dir, const Suite& suite, const std::string& policy_name,
+int write_run_outputs(const std::string& dir, const Suite& suite, const Policy& policy,
                       const std::vector<ScenarioResult>& results, const RunOptions& options,
                       const std::string& command, const std::string& policy_spec,
                       std::chrono::steady_clock::time_point wall_start) {
@@ -140,14 +140,14 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const std::str
   }
   const std::string results_path = dir + "/results.json";
   write_file_atomic(results_path,
-                    dump_json(results_document(suite.name, policy_name, results, run_settings(options))));
+                    dump_json(results_document(suite.name, policy.name(), results, run_settings(options))));
   nlohmann::json run = provenance();
   run["command"] = command;
   run["input"] = suite.file;
   run["policy"] = policy_spec;
   // The model's content hash: which weights made these results (a path says nothing once the
   // file is retrained in place).
-  if (policy_spec.rfind("gpt:", 0) == 0) run["model_hash"] = file_hash(policy_spec.substr(4));
+  if (const std::string hash = policy.model_hash(); !hash.empty()) run["model_hash"] = hash;
   run["seeds"] = nlohmann::json::array();
   for (const SuiteItem& item : suite.items) run["seeds"].push_back(item.seed);
   run["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -222,14 +222,15 @@ std::string markup_escape(const std::string& s) {
   return out;
 }
 
-std::vector<ScenarioResult> run_suite(const std::vector<SuiteItem>& items, const std::string& policy_spec,
-                                      const std::string& device, const RunOptions& options,
-                                      const WorkerOptions& workers) {
+std::vector<ScenarioResult> run_suite(const std::vector<SuiteItem>& items, Policy& policy,
+                                      const std::string& policy_spec, const std::string& device,
+                                      const RunOptions& options, const WorkerOptions& workers) {
   return run_items(
       items,
       [&](const SuiteItem& item) {
-        std::unique_ptr<Policy> policy = make_policy(policy_spec, device);
-        return run_scenario(item.scenario, item.seed, *policy, options);
+        if (!workers.in_process) return run_scenario(item.scenario, item.seed, policy, options);
+        std::unique_ptr<Policy> fresh = make_policy(policy_spec, device);
+        return run_scenario(item.scenario, item.seed, *fresh, options);
       },
       workers);
 }

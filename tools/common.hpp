@@ -46,7 +46,7 @@ void check_same_settings(const nlohmann::json& settings, const std::string& file
 // Writes DIR/results.json (deterministic), DIR/run.json (what varies: wall times, host,
 // versions) and DIR/trajectories/<name>-s<seed>.json (executed and reference ego paths and
 // events, for reports). Returns the number of failed scenarios.
-int write_run_outputs(const std::string& dir, const Suite& suite, const std::string& policy_name,
+int write_run_outputs(const std::string& dir, const Suite& suite, const Policy& policy,
                       const std::vector<ScenarioResult>& results, const RunOptions& options,
                       const std::string& command, const std::string& policy_spec,
                       std::chrono::steady_clock::time_point wall_start);
@@ -73,10 +73,12 @@ std::vector<std::string> split_commas(const std::string& s);
 // Escapes &, <, >, " and ' for HTML and XML text and attribute values.
 std::string markup_escape(const std::string& s);
 
-// Runs suite items under a policy given by its CLI spec, each in a worker process that makes its
-// own policy (see tools/workers.hpp). The results are in item order.
-std::vector<ScenarioResult> run_suite(const std::vector<SuiteItem>& items, const std::string& policy_spec,
-                                      const std::string& device, const RunOptions& options,
-                                      const WorkerOptions& workers);
+// Runs suite items under `policy`, made by make_policy(policy_spec, device), each in a worker
+// process (see tools/workers.hpp). A forked worker runs its own copy of `policy` as it stood
+// before any run, so a model is read once per suite, not once per item; run in process, each
+// item gets a fresh policy from the spec. The results are in item order.
+std::vector<ScenarioResult> run_suite(const std::vector<SuiteItem>& items, Policy& policy,
+                                      const std::string& policy_spec, const std::string& device,
+                                      const RunOptions& options, const WorkerOptions& workers);
 
 }  // namespace bevsim::tools

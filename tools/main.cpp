@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <iostream>
 #include <new>
 #include <sstream>
 
@@ -188,10 +189,22 @@ void check_output_names(const std::string& out, const Suite& suite) {
     path_inside(out, trajectory_file(item.scenario.name, item.seed));
 }
 
-}  // namespace bevsim::tools
+// Ends the process once a command is done and its outputs are written and closed. The static
+// destructors are skipped: libtorch's alone (unregistering thousands of operators) cost about
+// 90 ms of CPU, a tenth of a short GPT run. Sanitizer builds exit normally, so that
+// LeakSanitizer still runs.
+[[noreturn]] void leave(int code) {
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+#ifdef BEVSIM_SANITIZED
+  std::exit(code);
+#else
+  std::_Exit(code);
+#endif
+}
 
-int main(int argc, char** argv) {
-  using namespace bevsim::tools;
+int run_main(int argc, char** argv) {
   // SUMO validates its XML inputs against schemas under SUMO_HOME; Debian sets it only in
   // login shells.
   setenv("SUMO_HOME", "/usr/share/sumo", /*overwrite=*/0);
@@ -239,3 +252,7 @@ int main(int argc, char** argv) {
   }
   return 2;
 }
+
+}  // namespace bevsim::tools
+
+int main(int argc, char** argv) { bevsim::tools::leave(bevsim::tools::run_main(argc, argv)); }

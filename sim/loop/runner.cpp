@@ -391,6 +391,10 @@ ScenarioResult run_scenario(const Scenario& scenario, int seed, Policy& policy, 
     if (options.background) closed_loop.background = *options.background;
     ClosedLoopPass pass(closed_loop, seed, policy, options, reference, result);
     pass.run();
+    // Results refuse an ok scenario without a tick (sim/world/results.cpp): nothing was scored.
+    if (result.ticks == 0)
+      throw Error("scenario " + scenario.name + ": the ego left the network at its first tick, so there is "
+                  "nothing to score (does its route end where it starts?)");
   } catch (const std::exception& e) {
     result.status = "failed";
     result.error = e.what();

@@ -180,16 +180,21 @@ void check_distinct_files(const std::vector<NamedPath>& paths) {
   }
 }
 
-std::string fnv1a_hex(const std::string& bytes) {
-  std::uint64_t h = 1469598103934665603ull;
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t state) {
   for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
+    state ^= c;
+    state *= 1099511628211ull;
   }
+  return state;
+}
+
+std::string hex16(std::uint64_t value) {
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(value));
   return buf;
 }
+
+std::string fnv1a_hex(std::string_view bytes) { return hex16(fnv1a(bytes)); }
 
 std::string file_hash(const std::string& path) { return fnv1a_hex(read_file(path)); }
 

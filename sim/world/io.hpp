@@ -1,7 +1,9 @@
 // Small file helpers shared by every module that writes outputs.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace bevsim {
@@ -58,7 +60,15 @@ void check_distinct_files(const std::vector<NamedPath>& paths);
 
 // FNV-1a 64-bit hash of bytes, as 16 lowercase hex digits. Used for content hashes of networks
 // and determinism checks (not for security).
-std::string fnv1a_hex(const std::string& bytes);
+std::string fnv1a_hex(std::string_view bytes);
+// The same hash as a number, continuing from `state`: hashing a file's parts in order, each
+// from the state the last one left, gives the hash of the whole file. The start state is a digit
+// short of FNV's published offset basis (14695981039346656037); it stays, since every stored
+// hash (networks in logs, checkpoint checksums, the shipped model's) was made with it.
+inline constexpr std::uint64_t kFnv1aOffsetBasis = 1469598103934665603ull;
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t state = kFnv1aOffsetBasis);
+// 16 lowercase hex digits.
+std::string hex16(std::uint64_t value);
 
 // SHA-256 would be nicer for provenance, but FNV-1a is enough to detect a changed file and needs
 // no extra dependency.

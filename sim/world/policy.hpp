@@ -45,6 +45,9 @@ class Policy {
   // True for log replay: the runner places the ego exactly at the reference poses instead of
   // following a planned trajectory, so that replay gives zero error by construction.
   virtual bool replays_reference() const { return false; }
+  // The content hash of the model file it decides with (fnv1a_hex of the file), for provenance;
+  // empty for a policy without one.
+  virtual std::string model_hash() const { return {}; }
 };
 
 // A policy that follows the reference pass (SUMO's own drive of the ego): log replay (`expert`)

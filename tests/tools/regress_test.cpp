@@ -254,6 +254,7 @@ TEST(Workers, ACrashingItemFailsAndTheOthersStillReport) {
         ScenarioResult r;
         r.name = item.scenario.name;
         r.seed = item.seed;
+        r.ticks = 1;  // an ok result has run at least one tick
         return r;
       },
       options);

@@ -4,10 +4,20 @@
 
 #include <cmath>
 
+#include "sim/world/io.hpp"
 #include "sim/world/world.hpp"
 
 namespace bevsim {
 namespace {
+
+// A checkpoint's file hash is its body's hash carried on over the checksum (agent/checkpoint.cpp).
+TEST(Fnv1a, HashingPartsInOrderGivesTheWholeHash) {
+  const std::string a = "network body", b = "0123456789abcdef";
+  EXPECT_EQ(hex16(fnv1a(b, fnv1a(a))), fnv1a_hex(a + b));
+  EXPECT_NE(hex16(fnv1a(a, fnv1a(b))), fnv1a_hex(a + b));  // order matters
+  EXPECT_EQ(fnv1a_hex(""), hex16(kFnv1aOffsetBasis));
+  EXPECT_EQ(fnv1a_hex("a"), "44bd8ad473cd9906");  // the value every stored hash was made with
+}
 
 TEST(EgoFrame, PointAheadAndLeft) {
   const Pose ego{100.0, 50.0, M_PI / 2};  // facing north
