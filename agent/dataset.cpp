@@ -143,6 +143,9 @@ Dataset Dataset::open(const std::vector<std::string>& log_paths, const DatasetCo
   // A log given twice (by another name too), or a scene recorded twice, would count its samples
   // twice without a word.
   std::map<std::string, std::string> scene_seen;  // scene identity -> its label
+  // Every run's signal lanes must be lanes of its network (checked once the maps are read).
+  std::vector<LogReader> readers;
+  std::map<std::pair<std::size_t, std::int64_t>, std::pair<std::size_t, std::string>> runs;  // -> network, label
   for (std::size_t log = 0; log < log_paths.size(); ++log) {
     for (std::size_t other = 0; other < log; ++other) {
       std::error_code ec;
@@ -151,7 +154,8 @@ Dataset Dataset::open(const std::vector<std::string>& log_paths, const DatasetCo
         throw Error(log_paths[log] + ": this log is given twice (also as " + log_paths[other] +
                     ")");
     }
-    const LogReader reader = LogReader::open(log_paths[log]);
+    readers.push_back(LogReader::open(log_paths[log]));
+    const LogReader& reader = readers.back();
     for (const SceneMeta& meta : reader.scenes()) {
       const std::string label = scene_label(log_paths[log], meta);
       const std::string identity = meta.scenario + '\x1f' + std::to_string(meta.seed) + '\x1f' +
@@ -178,6 +182,7 @@ Dataset Dataset::open(const std::vector<std::string>& log_paths, const DatasetCo
         first_user.push_back(label);
       }
 
+      runs.emplace(std::make_pair(log, meta.run_id), std::make_pair(it->second, label));
       DatasetScene scene;
       scene.log = log;
       scene.meta = meta;
@@ -202,6 +207,7 @@ Dataset Dataset::open(const std::vector<std::string>& log_paths, const DatasetCo
     }
 
   const BevConfig bev = bev_config_for_size(config.bev_size);
+  std::vector<RoadMap> maps;
   for (std::size_t n = 0; n < impl->network_paths.size(); ++n) {
     RoadMap map;
     try {
@@ -209,8 +215,16 @@ Dataset Dataset::open(const std::vector<std::string>& log_paths, const DatasetCo
     } catch (const Error& e) {
       throw Error(first_user[n] + ": network " + impl->network_paths[n] + ": " + e.what());
     }
-    impl->rasterizers.emplace_back(map, bev);
+    maps.push_back(std::move(map));
   }
+  for (std::size_t log = 0; log < readers.size(); ++log)
+    for (const auto& [run_id, lane] : readers[log].signal_lanes()) {
+      const auto use = runs.find({log, run_id});
+      if (use != runs.end() && !maps[use->second.first].lane_index(lane))
+        throw Error(use->second.second + ": corrupt log: run " + std::to_string(run_id) + " holds signal states of lane '" +
+                    lane + "', which is not a lane of its network " + impl->network_paths[use->second.first]);
+    }
+  for (const RoadMap& map : maps) impl->rasterizers.emplace_back(map, bev);
   return Dataset(std::move(impl));
 }
 

@@ -95,8 +95,10 @@ std::optional<std::string> GptConfig::problem() const {
   if (context_steps < 1 || context_steps > 4096)
     return bad("context_steps", "must be in [1, 4096]");
   if (!(dropout >= 0.0 && dropout < 1.0)) return bad("dropout", "must be in [0, 1)");
-  if (!(waypoint_scale_m > 0.0) || !std::isfinite(waypoint_scale_m))
-    return bad("waypoint_scale_m", "must be a positive number");
+  // Below a centimetre per model unit, the normalized targets of waypoints hundreds of metres
+  // away overflow float32 and training stops at a non-finite loss.
+  if (!(waypoint_scale_m >= 0.01) || !std::isfinite(waypoint_scale_m))
+    return bad("waypoint_scale_m", "must be a finite number >= 0.01 m");
   for (double s : motion_scale)
     if (!(s > 0.0) || !std::isfinite(s))
       return bad("motion_scale", "each of the 4 entries must be a positive number");

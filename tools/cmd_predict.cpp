@@ -244,14 +244,24 @@ nlohmann::json summarize(const nlohmann::json& scenes) {
   return out;
 }
 
-int predict_command(const PredictArgs& args) {
+int predict(const PredictArgs& args) {
   Suite suite = load_suite(args.input);
   override_seed(suite, args.seed);
+  check_duration_override(suite, args.duration_s);
   check_output_names(args.out, suite);
   std::vector<NamedPath> files = suite_inputs(suite);
   files.push_back({"--model", args.model});
   files.push_back({"--out's prediction.json", args.out + "/prediction.json", true});
   check_distinct_files(files);
+  check_sumo_args_spare(suite, files);
+  // strips/ and videos/ of --out are replaced whole (publish): no input may lie in them.
+  for (const char* folder : {"strips", "videos"}) {
+    const std::string replaced = (std::filesystem::path(args.out) / folder).string();
+    for (const NamedPath& f : files)
+      if (!f.output && lies_inside(f.path, replaced))
+        throw Error(f.what + ": " + f.path + " lies in " + replaced +
+                    ", which predict replaces whole with its new pictures; move it out first");
+  }
   prepare_output_dir(args.out, "--out");
   const PartFolder part(args.out, "--out");
   const std::string& scratch = part.path();
@@ -273,13 +283,15 @@ int predict_command(const PredictArgs& args) {
     RunOptions options;
     options.duration_s = args.duration_s;
     try {
-      const ReferenceRun run = run_reference(item.scenario, seed, options);
+      const ReferenceRun run =
+          run_reference(item.scenario, seed, options, [](const Frame&, const RoadMap&) { stop_point(); });
       const double dt = item.scenario.step_length_s;
       const std::size_t steps = static_cast<std::size_t>(std::lround(args.horizon_s / dt));
       BevRasterizer raster(run.map, agent::bev_config_for_size(model.config().bev_size));
       int made = 0;
       for (std::size_t t0 = static_cast<std::size_t>(K - 1); t0 + steps < run.frames.size();
            t0 += static_cast<std::size_t>(args.every)) {
+        stop_point();
         const std::string stem = item.scenario.name + "-s" + std::to_string(seed) + "-t" + std::to_string(t0);
         const SceneOutcome outcome = predictor.scene(run, raster, t0, dt, stem);
         scenes.push_back({{"scenario", item.scenario.name},
@@ -319,10 +331,17 @@ int predict_command(const PredictArgs& args) {
                         {"scenes", scenes},
                         {"summary", summarize(scenes)}};
   const std::string out = path_inside(args.out, "prediction.json");
+  stop_point();
   publish(scratch, args.out, dump_json(doc));
   std::fprintf(stderr, "predict: %zu scene(s) from %zu run(s), %d failed; wrote %s\n", scenes.size(),
                suite.items.size(), failed, out.c_str());
   return failed > 0 || scenes.empty() ? 2 : 0;
+}
+
+// SIGINT, SIGTERM and SIGHUP stop at the next frame; the scratch folder goes, --out stays as it was.
+int predict_command(const PredictArgs& args) {
+  return run_until_stopped("predict", "--out keeps what an earlier predict left there",
+                           [&] { return predict(args); });
 }
 
 const CommandRegistration registration(

@@ -8,6 +8,7 @@
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
 #include "tools/command.hpp"
+#include "tools/common.hpp"
 #include "tools/record.hpp"
 #include "tools/workers.hpp"
 
@@ -43,12 +44,14 @@ std::string join_first(const std::vector<std::string>& items, std::size_t most) 
   return out;
 }
 
-// Throws when a run that --out holds was recorded with other settings than `now` (stored: the
-// JSON of the log's meta table, empty for a log from before settings were kept).
-void check_recorded_settings(const std::string& out, const SuiteItem& item, const std::string& stored,
-                             const nlohmann::json& now) {
-  if (stored.empty()) return;
+// Throws when a run that --out holds was recorded with other settings than `now`, or without
+// any (stored: the JSON of the log's meta table `key`; empty when the row is missing).
+void check_recorded_settings(const std::string& out, const SuiteItem& item, const std::string& key,
+                             const std::string& stored, const nlohmann::json& now) {
   const std::string run = "--out: " + out + " holds " + item.scenario.name + " seed " + std::to_string(item.seed);
+  if (stored.empty())
+    throw Error(run + " without its record settings (meta row " + key + "): recorded by an older bevsim, or "
+                "the log was edited, so a resume cannot tell how it was recorded; record into another --out");
   const nlohmann::json then = nlohmann::json::parse(stored, nullptr, false);
   if (!then.is_object())
     throw Error(run + " with settings that do not parse (" + stored + "); record into another --out");
@@ -71,6 +74,7 @@ int record_command(const RecordArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   if (args.egos != "all" && args.egos != "ego") throw Error("--egos: must be `all` or `ego`, not `" + args.egos + "`");
   Suite suite = load_suite(args.suite);
+  check_duration_override(suite, args.duration_s);
   if (args.duration_s > 0.0)
     for (SuiteItem& item : suite.items) item.scenario.duration_s = args.duration_s;
   RecordOptions options;
@@ -78,6 +82,10 @@ int record_command(const RecordArgs& args) {
   options.min_scene_s = args.min_scene_s;
 
   // Everything that can be refused is refused before any run starts.
+  std::vector<NamedPath> files = suite_inputs(suite);
+  files.push_back({"--out", args.out, true});
+  check_distinct_files(files);
+  check_sumo_args_spare(suite, files);
   prepare_output_file(args.out, "--out");
   if (const int n = remove_stale_parts(args.out))
     std::printf("record: removed %d part log(s) left next to %s by a killed record\n", n, args.out.c_str());
@@ -115,7 +123,7 @@ int record_command(const RecordArgs& args) {
         throw Error("--out: " + args.out + " holds " + item.scenario.name + " seed " + std::to_string(item.seed) +
                     " recorded on a network with content hash " + run->second + ", but " + item.scenario.network +
                     " now hashes " + hash + "; record the changed scenario into another --out");
-      check_recorded_settings(args.out, item, reader->meta(settings_key(item)), settings_of(item));
+      check_recorded_settings(args.out, item, settings_key(item), reader->meta(settings_key(item)), settings_of(item));
       present.push_back(item.scenario.name + " seed " + std::to_string(item.seed));
     } else {
       todo.push_back(item);
@@ -137,8 +145,8 @@ int record_command(const RecordArgs& args) {
   // Each worker process records one run into a part log of its own (libsumo holds one simulation
   // per process); the parent appends the parts in suite order as soon as every earlier run is in,
   // so the log's content does not depend on -j, and a killed record loses only unfinished runs.
-  const std::string parts = part_folder(args.out);
-  prepare_output_dir(parts, "--out");
+  const PartFolder part_logs(args.out, "--out");  // removed however the record ends
+  const std::string& parts = part_logs.path();
   auto part_of = [&](const SuiteItem& item) {
     return parts + "/" + item.scenario.name + "-s" + std::to_string(item.seed) + ".db";
   };

@@ -84,6 +84,8 @@ int regress_command(const RegressArgs& args) {
   for (const NamedPath& output : run_output_files(args.out)) files.push_back(output);
   for (const NamedPath& input : suite_inputs(suite)) files.push_back(input);
   check_distinct_files(files);
+  if (args.policy.rfind("gpt:", 0) == 0) files.push_back({"the model", args.policy.substr(4)});
+  check_sumo_args_spare(suite, files);
   nlohmann::json baseline;
   if (args.update_baseline) {
     prepare_output_file(args.baseline, "--baseline");
@@ -112,7 +114,7 @@ int regress_command(const RegressArgs& args) {
   if (mpi.size > 1) {
     nlohmann::json mine = nlohmann::json::array();
     for (const ScenarioResult& r : results) mine.push_back(to_json(r, /*with_paths=*/true));
-    const std::vector<std::string> gathered = mpi_gather(mine.dump());
+    const std::vector<std::string> gathered = mpi_gather(json_text(mine));
     mpi_finalize();
     if (mpi.rank != 0) return 0;  // rank 0 reports for the whole suite
     results.clear();

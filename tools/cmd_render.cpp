@@ -12,6 +12,7 @@
 #include "sim/world/io.hpp"
 #include "sim/world/scenario.hpp"
 #include "tools/command.hpp"
+#include "tools/common.hpp"
 #include "tools/workers.hpp"
 
 namespace bevsim::tools {
@@ -27,7 +28,7 @@ struct RenderArgs {
   int scale = 3;          // picture pixels per raster pixel
 };
 
-int render_command(const RenderArgs& args) {
+int render(const RenderArgs& args) {
   namespace fs = std::filesystem;
   const Scenario scenario = load_scenario(args.scenario);
   const int seed = args.seed >= 0 ? args.seed : scenario.seed;
@@ -39,6 +40,7 @@ int render_command(const RenderArgs& args) {
   const std::string& scratch = part.path();
 
   RunOptions options;
+  check_duration_override(scenario, args.duration_s);
   options.duration_s = args.duration_s;
   const double duration_s = args.duration_s > 0 ? args.duration_s : scenario.duration_s;
   const double fps = 1.0 / (scenario.step_length_s * args.every);
@@ -55,6 +57,7 @@ int render_command(const RenderArgs& args) {
   long tick = 0, written = 0;
   Bev bev;
   auto on_frame = [&](const Frame& frame, const RoadMap& map) {
+    stop_point();
     if (!rasterizer) rasterizer = std::make_unique<BevRasterizer>(map);
     const long k = tick++;
     if (k % args.every != 0) return;
@@ -99,6 +102,12 @@ int render_command(const RenderArgs& args) {
   std::fprintf(stderr, "render: wrote %ld PNG frames%s to %s\n", written,
                args.video ? (" and " + scenario.name + ".mp4").c_str() : "", args.out.c_str());
   return written > 0 ? 0 : 2;
+}
+
+// SIGINT, SIGTERM and SIGHUP stop at the next frame; the scratch folder goes, --out stays as it was.
+int render_command(const RenderArgs& args) {
+  return run_until_stopped("render", "--out keeps what an earlier render left there",
+                           [&] { return render(args); });
 }
 
 const CommandRegistration registration(

@@ -38,10 +38,13 @@ int run_command(const RunArgs& args) {
   files = run_output_files(args.out);
   for (const NamedPath& input : suite_inputs(suite)) files.push_back(input);
   check_distinct_files(files);
+  if (args.policy.rfind("gpt:", 0) == 0) files.push_back({"the model", args.policy.substr(4)});
+  check_sumo_args_spare(suite, files);
   check_suite_checks(suite);
   check_policy_options(args.policy, args.decide_every);
   override_seed(suite, args.seed);
   RunOptions options;
+  check_duration_override(suite, args.duration_s);
   options.duration_s = args.duration_s;
   options.decide_every = args.decide_every;
   options.gui = args.gui;

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <ctime>
 #include <map>
+#include <set>
 
 #include "agent/baselines.hpp"
 #include "agent/idm_policy.hpp"
@@ -136,7 +137,7 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const Policy& 
                             {"scenario_file", file_of[r.name]},
                             {"ego_path", r.ego_path}, {"reference_path", r.reference_path},
                             {"events", to_json(r)["events"]}};
-    write_file_atomic(path_inside(dir, trajectory_file(r.name, r.seed)), trace.dump() + "\n");
+    write_file_atomic(path_inside(dir, trajectory_file(r.name, r.seed)), json_text(trace) + "\n");
   }
   const std::string results_path = dir + "/results.json";
   write_file_atomic(results_path,
@@ -171,6 +172,30 @@ std::vector<NamedPath> suite_inputs(const Suite& suite) {
     for (const std::string& a : s.additional) files.push_back({"an additional file" + of, a});
   }
   return files;
+}
+
+void check_sumo_args_spare(const Suite& suite, const std::vector<NamedPath>& files) {
+  std::set<std::string> checked;
+  for (const SuiteItem& item : suite.items) {
+    if (!checked.insert(item.scenario.file).second) continue;
+    try {
+      check_sumo_values_spare(item.scenario, files);
+    } catch (const Error& e) {
+      throw Error(item.scenario.file + ": sumo_args: " + e.what());
+    }
+  }
+}
+
+void check_duration_override(const Scenario& scenario, double duration_s) {
+  if (duration_s <= 0.0 || duration_s >= scenario.step_length_s) return;
+  char text[96];
+  std::snprintf(text, sizeof text, "%g s is shorter than one tick (step_length_s %g s) of ", duration_s,
+                scenario.step_length_s);
+  throw Error("--duration: " + std::string(text) + scenario.file);
+}
+
+void check_duration_override(const Suite& suite, double duration_s) {
+  for (const SuiteItem& item : suite.items) check_duration_override(item.scenario, duration_s);
 }
 
 void override_seed(Suite& suite, int seed) {

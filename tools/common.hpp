@@ -61,6 +61,14 @@ std::vector<NamedPath> suite_inputs(const Suite& suite);
 
 // --seed N for every scenario: each item gets seed N, and a suite's several seeds of a scenario
 // become one item (so that no run is made twice). A negative seed keeps the suite's seeds.
+// Throws bevsim::Error "<scenario file>: sumo_args: ..." when a value in a scenario's sumo_args
+// names one of `files` (the command's inputs and outputs), which SUMO could write over.
+void check_sumo_args_spare(const Suite& suite, const std::vector<NamedPath>& files);
+
+// --duration (`duration_s` > 0) must cover at least one tick of each scenario it overrides.
+void check_duration_override(const Scenario& scenario, double duration_s);
+void check_duration_override(const Suite& suite, double duration_s);
+
 void override_seed(Suite& suite, int seed);
 
 // Refuses, before anything runs, a scenario whose `checks:` name a metric key that a closed-loop

@@ -167,6 +167,20 @@ bool stale_scratch(const std::string& tag) {
   return pid != ::getpid() && !process_alive(pid);
 }
 
+int run_until_stopped(const char* command, const char* kept, const std::function<int()>& work) {
+  int signal = 0;
+  {
+    const StopSignals stop;
+    try {
+      return work();
+    } catch (const StopRequested& stopped) {
+      signal = stopped.signal;
+    }
+  }
+  std::fprintf(stderr, "\n%s: stopped by %s; %s\n", command, ::strsignal(signal), kept);
+  die_of_signal(signal);
+}
+
 std::vector<ScenarioResult> run_items(const std::vector<SuiteItem>& items, const ItemRunner& runner,
                                       const WorkerOptions& options) {
   std::vector<ScenarioResult> results(items.size());

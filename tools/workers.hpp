@@ -80,6 +80,19 @@ class HeldSignals {
   sigset_t before_;
 };
 
+// Thrown by stop_point() once a StopSignals has seen a signal, so that the work unwinds (scratch
+// folders go with their scopes) to the command, which says so and dies of the signal
+// (run_until_stopped).
+struct StopRequested {
+  int signal;
+};
+inline void stop_point() {
+  if (const int signal = StopSignals::received()) throw StopRequested{signal};
+}
+// Runs `work` with SIGINT, SIGTERM and SIGHUP turned into StopRequested at its stop points; on
+// one, prints "<command>: stopped by <signal>; <kept>" and dies of the signal.
+int run_until_stopped(const char* command, const char* kept, const std::function<int()>& work);
+
 // Flushes stdio, then ends the process by `signal` with its default action (so that a calling
 // shell sees a death by SIGINT and stops too), or exits 128 + signal if that returns.
 [[noreturn]] void die_of_signal(int signal);

@@ -189,6 +189,9 @@ class LogReader {
   const std::string& path() const;
   // A key of the meta table (LogWriter::set_meta), or empty when the log has none.
   std::string meta(const std::string& key) const;
+  // (run id, lane id) for every lane that a run's signal states name, each pair once (one scan
+  // of the signal table).
+  std::vector<std::pair<std::int64_t, std::string>> signal_lanes() const;
   std::string bevsim_version() const;  // the version that created the file
   std::string created_at() const;      // UTC, ISO 8601
 

@@ -1,9 +1,11 @@
 // LogReader and FrameCursor: scenes and their frames read back from a log, checked as they
 // are read (a missing frame, an out-of-range kind or a foreign file is an error naming it).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <tuple>
 
 #include "sim/log/log.hpp"
 #include "sim/log/sqlite.hpp"
@@ -16,17 +18,26 @@ using namespace log_detail;
 
 namespace {
 
-// What no SUMO actor can have: a size that is not positive (or beyond a road vehicle's), or a
-// speed beyond 1000 m/s. Samples from such a row would be garbage. The SQL of
-// check_stored_frames says the same.
+// What no SUMO actor can have: a size that is not positive (or beyond a road vehicle's), a
+// speed beyond 1000 m/s, an acceleration beyond 1e6 m/s^2 (1000 m/s gained in SUMO's shortest
+// step, 1 ms), a position beyond 1e10 m (SUMO's own "invalid" position, -2^30 m, stays inside)
+// or a heading beyond 4 pi (the recorder wraps it to (-pi, pi]). Samples from such a row would
+// be garbage. The SQL of check_stored_frames says the same (kActorRangeSql).
 bool within_actor_range(const Actor& a) {
-  return a.length > 0 && a.length <= 100 && a.width > 0 && a.width <= 20 && std::abs(a.speed) <= 1000;
+  return a.length > 0 && a.length <= 100 && a.width > 0 && a.width <= 20 && std::abs(a.speed) <= 1000 &&
+         std::abs(a.accel) <= 1e6 && std::abs(a.pose.x) <= 1e10 && std::abs(a.pose.y) <= 1e10 &&
+         std::abs(a.pose.yaw) <= 4 * M_PI;
 }
+constexpr const char* kActorRangeSql =
+    "length > 0 AND length <= 100 AND width > 0 AND width <= 20 AND abs(speed) <= 1000 AND abs(accel) <= 1e6 "
+    "AND abs(x) <= 1e10 AND abs(y) <= 1e10 AND abs(yaw) <= 12.566370614359172";
 constexpr const char* kActorRange =
-    "out of any SUMO actor's range (size in (0, 100] x (0, 20] m, speed below 1000 m/s)";
+    "out of any SUMO actor's range (size in (0, 100] x (0, 20] m, speed below 1000 m/s, acceleration below 1e6 "
+    "m/s^2, position within 1e10 m, heading within 4 pi)";
 std::string actor_range_problem(const Actor& a) {
-  char values[128];
-  std::snprintf(values, sizeof values, "length %g m, width %g m, speed %g m/s: ", a.length, a.width, a.speed);
+  char values[256];
+  std::snprintf(values, sizeof values, "x %g m, y %g m, yaw %g, length %g m, width %g m, speed %g m/s, accel %g m/s^2: ",
+                a.pose.x, a.pose.y, a.pose.yaw, a.length, a.width, a.speed, a.accel);
   return values + std::string(kActorRange);
 }
 
@@ -268,6 +279,17 @@ LogReader LogReader::open(const std::string& path) {
   return LogReader(std::move(impl));
 }
 
+std::vector<std::pair<std::int64_t, std::string>> LogReader::signal_lanes() const {
+  const Connection& c = *impl_->c;
+  Stmt q(c, "SELECT DISTINCT f.run_id, s.lane_id FROM signal_state s JOIN frame f ON f.id = s.frame_id");
+  std::vector<std::pair<std::int64_t, std::string>> lanes;
+  int rc;
+  while ((rc = sqlite3_step(q.get())) == SQLITE_ROW)
+    lanes.emplace_back(sqlite3_column_int64(q.get(), 0), column_text(q.get(), 1));
+  if (rc != SQLITE_DONE) c.fail("cannot list the signal lanes");
+  return lanes;
+}
+
 std::vector<SceneMeta> LogReader::scenes() const {
   const Connection& c = *impl_->c;
   Stmt q(c, (std::string(kSceneQuery) + " ORDER BY s.id").c_str());
@@ -278,6 +300,21 @@ std::vector<SceneMeta> LogReader::scenes() const {
     scene_from_row(c, q.get(), out.back());
   }
   if (rc != SQLITE_DONE) c.fail("cannot list scenes");
+  // The recorder writes one scene per ego and stretch of a run; two scenes of the same ego over
+  // the same frames would count those frames twice.
+  std::vector<const SceneMeta*> order;
+  for (const SceneMeta& m : out) order.push_back(&m);
+  std::sort(order.begin(), order.end(), [](const SceneMeta* a, const SceneMeta* b) {
+    return std::tie(a->run_id, a->ego_id, a->first_frame, a->id) < std::tie(b->run_id, b->ego_id, b->first_frame, b->id);
+  });
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    const SceneMeta& a = *order[i - 1];
+    const SceneMeta& b = *order[i];
+    if (a.run_id == b.run_id && a.ego_id == b.ego_id && b.first_frame <= a.last_frame)
+      throw Error(c.path + ": corrupt log: scenes " + std::to_string(a.id) + " and " + std::to_string(b.id) +
+                  " both hold ego '" + a.ego_id + "' of run " + std::to_string(a.run_id) + " over frames " +
+                  std::to_string(b.first_frame) + ".." + std::to_string(std::min(a.last_frame, b.last_frame)));
+  }
   return out;
 }
 
@@ -340,16 +377,19 @@ void LogReader::check_stored_frames() const {
   // Every value finite (SQLite keeps inf: above DBL_MAX), and none that no SUMO actor can have
   // (within_actor_range). One scan of the table for both.
   Stmt values(c,
-              "SELECT frame_id, actor_id, length, width, speed, max(abs(x), abs(y), abs(yaw), abs(speed), abs(accel), "
-              "abs(length), abs(width)) > 1.7976931348623157e308 FROM actor_state WHERE max(abs(x), abs(y), "
-              "abs(yaw), abs(speed), abs(accel), abs(length), abs(width)) > 1.7976931348623157e308 OR NOT (length > 0 "
-              "AND length <= 100 AND width > 0 AND width <= 20 AND abs(speed) <= 1000) LIMIT 1");
+              ("SELECT frame_id, actor_id, x, y, yaw, length, width, speed, accel, max(abs(x), abs(y), abs(yaw), "
+               "abs(speed), abs(accel), abs(length), abs(width)) > 1.7976931348623157e308 FROM actor_state WHERE "
+               "max(abs(x), abs(y), abs(yaw), abs(speed), abs(accel), abs(length), abs(width)) > "
+               "1.7976931348623157e308 OR NOT (" +
+               std::string(kActorRangeSql) + ") LIMIT 1")
+                  .c_str());
   if ((rc = sqlite3_step(values.get())) == SQLITE_ROW) {
     sqlite3_stmt* v = values.get();
     const std::string row = c.path + ": corrupt log: frame id " + column_text(v, 0) + ", actor '" + column_text(v, 1) + "': ";
-    if (sqlite3_column_int(v, 5) != 0) throw Error(row + "a value of actor_state is not finite");
-    throw Error(row + "length " + column_text(v, 2) + " m, width " + column_text(v, 3) + " m, speed " +
-                column_text(v, 4) + " m/s: " + kActorRange);
+    if (sqlite3_column_int(v, 9) != 0) throw Error(row + "a value of actor_state is not finite");
+    throw Error(row + "x " + column_text(v, 2) + " m, y " + column_text(v, 3) + " m, yaw " + column_text(v, 4) +
+                ", length " + column_text(v, 5) + " m, width " + column_text(v, 6) + " m, speed " +
+                column_text(v, 7) + " m/s, accel " + column_text(v, 8) + " m/s^2: " + kActorRange);
   }
   if (rc != SQLITE_DONE && rc != SQLITE_ROW) c.fail("cannot check the actor states");
 }

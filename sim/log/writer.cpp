@@ -90,6 +90,9 @@ struct LogWriter::Impl {
   // For each actor of the open run, the frame-index intervals [a, b] in which it appears, so
   // add_scene can check its ego without a query.
   std::unordered_map<std::string, std::vector<std::pair<std::int64_t, std::int64_t>>> presence;
+  // The frame ranges of the run's scenes, by ego: two of one ego may not overlap (the readers
+  // refuse that, as it counts frames twice).
+  std::unordered_map<std::string, std::vector<std::pair<std::int64_t, std::int64_t>>> scenes_of_ego;
   std::vector<const Actor*> actors;  // scratch, reused between frames
   std::vector<const SignalState*> signals;
 
@@ -100,6 +103,7 @@ struct LogWriter::Impl {
     in_run = false;
     frame_t.clear();
     presence.clear();
+    scenes_of_ego.clear();
   }
   // A SQLite failure in the middle of a run leaves it half written: roll the whole run back.
   [[noreturn]] void fail_run(const std::string& what) {
@@ -342,6 +346,13 @@ std::int64_t LogWriter::add_scene(const SceneInfo& scene) {
   if (!covered)
     throw Error(where + ": the ego is missing from some frame of [" +
                 std::to_string(scene.first_frame) + ", " + std::to_string(scene.last_frame) + "]");
+
+  auto& taken = w.scenes_of_ego[scene.ego_id];
+  for (const auto& [a, b] : taken)
+    if (scene.first_frame <= b && a <= scene.last_frame)
+      throw Error(where + ": frames [" + std::to_string(scene.first_frame) + ", " + std::to_string(scene.last_frame) +
+                  "] overlap the ego's scene over [" + std::to_string(a) + ", " + std::to_string(b) + "]");
+  taken.emplace_back(scene.first_frame, scene.last_frame);
 
   const Stmt& s = w.ins_scene;
   s.integer(1, w.run_id);

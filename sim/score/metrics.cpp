@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "sim/world/error.hpp"
@@ -169,6 +170,28 @@ MetricKey parse_metric_key(const std::string& key) {
   return out;
 }
 
+namespace {
+
+// What values a metric can take: [0, 1] for shares, [0, inf) for distances, times, counts, ratios
+// and norms, and any value for progress (which falls when the ego backs up).
+struct MetricRange {
+  double lo, hi;
+  std::string what;  // "a share", "a count", ...
+};
+
+MetricRange metric_range(const MetricInfo& info) {
+  const std::string name = info.name, unit = info.unit;
+  const bool share = info.aggregate == MetricAggregate::share ||
+                     (name.size() > 6 && name.compare(name.size() - 6, 6, "_share") == 0);
+  if (share) return {0.0, 1.0, "a share"};
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (name == "progress") return {-inf, inf, "a signed distance"};
+  return {0.0, inf,
+          unit == "count" ? "a count" : unit == "m" ? "a distance" : unit == "s" ? "a time" : "never negative"};
+}
+
+}  // namespace
+
 void check_result_metrics(const ResultsDocument& doc, const std::string& where) {
   for (std::size_t i = 0; i < doc.scenarios.size(); ++i) {
     const ScenarioResult& r = doc.scenarios[i];
@@ -181,17 +204,11 @@ void check_result_metrics(const ResultsDocument& doc, const std::string& where) 
       } catch (const Error& e) {
         throw Error(entry + key + ": " + e.what());
       }
-      const std::string name = info->name, unit = info->unit;
-      const bool share = info->aggregate == MetricAggregate::share ||
-                         (name.size() > 6 && name.compare(name.size() - 6, 6, "_share") == 0);
-      if (share && !(value >= 0.0 && value <= 1.0))
+      const MetricRange range = metric_range(*info);
+      if (range.hi == 1.0 && !(value >= 0.0 && value <= 1.0))
         throw Error(entry + key + ": " + nlohmann::json(value).dump() + " is a share, so in [0, 1]");
-      // Every metric but progress (which falls when the ego backs up) is a distance, a time, a
-      // count, a ratio or a norm.
-      if (name != "progress" && !(value >= 0.0))
-        throw Error(entry + key + ": " + nlohmann::json(value).dump() + " is " +
-                    (unit == "count" ? "a count" : unit == "m" ? "a distance" : unit == "s" ? "a time" : "never negative") +
-                    ", so >= 0");
+      if (!(value >= range.lo))
+        throw Error(entry + key + ": " + nlohmann::json(value).dump() + " is " + range.what + ", so >= 0");
     }
   }
 }
@@ -610,8 +627,18 @@ void validate_checks(const Scenario& scenario) {
   for (const ScenarioCheck& c : scenario.checks) {
     try {
       const MetricKey key = parse_metric_key(c.metric);
-      if (key.average || metric_info(key.name).kind == MetricKind::open_loop)
+      const MetricInfo& info = metric_info(key.name);
+      if (key.average || info.kind == MetricKind::open_loop)
         throw Error("'" + key.name + "' is an open-loop metric; a check bounds a closed-loop one");
+      // A bound that no run can meet fails every run, a finding no policy can fix.
+      const MetricRange range = metric_range(info);
+      auto number = [](double v) { return nlohmann::json(v).dump(); };
+      if (c.max && *c.max < range.lo)
+        throw Error("max " + number(*c.max) + " is below " + number(range.lo) + ", the least " + range.what +
+                    " can be, so no run passes");
+      if (c.min && *c.min > range.hi)
+        throw Error("min " + number(*c.min) + " is above " + number(range.hi) + ", the most " + range.what +
+                    " can be, so no run passes");
     } catch (const Error& e) {
       throw Error(scenario.file + ":" + std::to_string(c.line) + ": checks." + c.metric + ": " + e.what());
     }

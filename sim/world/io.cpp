@@ -180,6 +180,21 @@ void check_distinct_files(const std::vector<NamedPath>& paths) {
   }
 }
 
+bool lies_inside(const std::string& path, const std::string& folder) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(path, ec);
+  if (ec) return false;
+  const fs::path f = fs::weakly_canonical(folder, ec);
+  if (ec) return false;
+  auto pi = p.begin();
+  for (auto fi = f.begin(); fi != f.end(); ++fi, ++pi) {
+    if (fi->empty()) continue;  // the trailing "" of a path that ends in a separator
+    if (pi == p.end() || *pi != *fi) return false;
+  }
+  return true;
+}
+
 std::uint64_t fnv1a(std::string_view bytes, std::uint64_t state) {
   for (unsigned char c : bytes) {
     state ^= c;

@@ -57,6 +57,9 @@ struct NamedPath {
 // resolving `.`, `..` and symlinks, so that an output never overwrites an input, or another
 // output of the same command). Two inputs may coincide. Empty paths are skipped.
 void check_distinct_files(const std::vector<NamedPath>& paths);
+// True when `path` is `folder` or lies somewhere below it (compared after resolving `.`, `..`
+// and symlinks).
+bool lies_inside(const std::string& path, const std::string& folder);
 
 // FNV-1a 64-bit hash of bytes, as 16 lowercase hex digits. Used for content hashes of networks
 // and determinism checks (not for security).

@@ -9,6 +9,7 @@
 
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
+#include "sim/world/world.hpp"
 
 namespace bevsim {
 
@@ -18,7 +19,12 @@ double round_metric(double v) {
   return r == 0.0 ? 0.0 : r;  // no negative zero
 }
 
-std::string dump_json(const nlohmann::json& j) { return j.dump(2) + "\n"; }
+std::string dump_json(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+std::string json_text(const nlohmann::json& j) {
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
 
 nlohmann::json to_json(const ScenarioResult& r, bool with_paths) {
   nlohmann::json j;
@@ -67,7 +73,7 @@ std::string type_of(const json& v) {
   if (v.is_null()) return "null";
   if (v.is_boolean()) return "true/false";
   if (v.is_number()) return v.dump();
-  if (v.is_string()) return "a string (" + v.dump() + ")";
+  if (v.is_string()) return "a string (" + json_text(v) + ")";
   if (v.is_array()) return "a list";
   return "an object";
 }
@@ -147,11 +153,11 @@ ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
   r.name = string_field(j, "name", "", /*required=*/true);
   if (!j.contains("seed")) throw Error("seed: missing");
   const json& seed = j.at("seed");
-  if (!seed.is_number_integer() || seed.get<std::int64_t>() < std::numeric_limits<int>::min() ||
-      seed.get<std::int64_t>() > std::numeric_limits<int>::max())
-    bad_field("seed", "an integer", seed);
+  if (!seed.is_number_integer()) bad_field("seed", "an integer", seed);
+  if (seed.is_number_unsigned() ? seed.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                                : (seed.get<std::int64_t>() < 0 || seed.get<std::int64_t>() > std::numeric_limits<int>::max()))
+    bad_field("seed", "an integer in [0, 2147483647] (a SUMO seed)", seed);
   r.seed = seed.get<int>();
-  if (r.seed < 0) bad_field("seed", "an integer >= 0 (a SUMO seed)", seed);
   // Names become parts of file names (trajectories/<name>-s<seed>.json): nothing that leaves a
   // folder. (eval-open's "<scenario>:<ego>" is fine.)
   const bool control = std::any_of(r.name.begin(), r.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
@@ -185,6 +191,18 @@ ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
   for (const auto& [name, value] : r.counters)  // counts, shares and hours
     if (value < 0.0) bad_field("counters." + name, "a number >= 0", j.at("counters").at(name));
   if (j.contains("events")) r.events = events_from_json(j.at("events"));
+  // A tick lasts at most 1 s (step_length_s is in (0, 1]) and no actor is faster than
+  // kMaxActorSpeedMps: nothing in a run happens later, or goes farther, than its ticks allow.
+  if (j.contains("ticks")) {
+    const double longest_s = static_cast<double>(r.ticks) * 1.0;
+    for (std::size_t i = 0; i < r.events.size(); ++i)
+      if (r.events[i].t > longest_s)
+        throw Error("events[" + std::to_string(i) + "].t: " + json_text(r.events[i].t) + " s is after the run's end (" +
+                    std::to_string(r.ticks) + " ticks of at most 1 s)");
+    if (r.ego_distance_m > longest_s * kMaxActorSpeedMps)
+      throw Error("ego_distance_m: " + json_text(r.ego_distance_m) + " m in " + std::to_string(r.ticks) +
+                  " ticks of at most 1 s is faster than " + json_text(kMaxActorSpeedMps) + " m/s");
+  }
   if (j.contains("checks")) {
     const json& checks = j.at("checks");
     if (!checks.is_array()) bad_field("checks", "a list", checks);

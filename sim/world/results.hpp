@@ -87,5 +87,8 @@ double round_metric(double v);
 
 // Deterministic byte form of a JSON document (2-space indent, trailing newline).
 std::string dump_json(const nlohmann::json& j);
+// Compact JSON text. Neither throws on strings that are not UTF-8 (a path in another encoding,
+// SUMO's message about it): their bad bytes become U+FFFD.
+std::string json_text(const nlohmann::json& j);
 
 }  // namespace bevsim

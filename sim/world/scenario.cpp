@@ -19,6 +19,7 @@
 
 #include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
+#include "sim/world/world.hpp"
 #include "sim/world/yaml_file.hpp"
 
 namespace bevsim {
@@ -213,6 +214,12 @@ namespace {
 
 using Reader = YamlReader;
 
+// SUMO's clock counts milliseconds: a step of 1.5 ms would run as 2 ms.
+bool whole_milliseconds(double seconds) {
+  const double ms = seconds * 1000.0;
+  return std::abs(ms - std::round(ms)) < 1e-6;
+}
+
 std::string resolve(const fs::path& base_dir, const std::string& p) {
   const fs::path path(p);
   return (path.is_absolute() ? path : base_dir / path).lexically_normal().string();
@@ -247,6 +254,7 @@ const std::set<std::string>& owned_sumo_options() {
                                               "--additional",
                                               "-c",
                                               "--configuration-file",
+                                              "--configuration",  // SUMO's synonym
                                               "--collision.action",
                                               "--time-to-teleport",
                                               // bevsim owns the clock: the scenario's duration_s
@@ -257,9 +265,24 @@ const std::set<std::string>& owned_sumo_options() {
                                               // these make SUMO write a file and exit
                                               "-C",
                                               "--save-configuration",
+                                              "--save-config",  // SUMO's synonym
                                               "--save-template",
                                               "--save-schema"};
   return owned;
+}
+
+// SUMO's departSpeed: a speed in m/s or one of its words. SUMO's own check lets `nan` through,
+// and its assertion then aborts the process.
+void check_depart_speed(const Reader& r, const std::string& value) {
+  static const std::set<std::string> words = {"random", "max", "desired", "speedLimit", "last", "avg"};
+  if (words.count(value)) return;
+  char* end = nullptr;
+  const double speed = std::strtod(value.c_str(), &end);
+  const bool number = !value.empty() && end == value.c_str() + value.size();
+  if (!number || !std::isfinite(speed) || speed < 0.0 || speed > kMaxActorSpeedMps)
+    r.fail(r.at("depart_speed"), "ego.depart_speed",
+           "`" + value + "` is neither a speed in [0, " + std::to_string(static_cast<int>(kMaxActorSpeedMps)) +
+               "] m/s nor one of SUMO's words (random, max, desired, speedLimit, last, avg)");
 }
 
 EgoSpec read_ego(const Reader& parent) {
@@ -278,6 +301,7 @@ EgoSpec read_ego(const Reader& parent) {
   ego.vehicle_type = r.get<std::string>("type", "ego.type", ego.vehicle_type);
   ego.depart_lane = r.get<std::string>("depart_lane", "ego.depart_lane", ego.depart_lane);
   ego.depart_speed = r.get<std::string>("depart_speed", "ego.depart_speed", ego.depart_speed);
+  if (r.has("depart_speed")) check_depart_speed(r, ego.depart_speed);
   const bool has_route = !ego.route.empty();
   const bool has_od = !ego.from.empty() || !ego.to.empty();
   if (has_route && has_od) r.fail("ego", "give either `route:` or `from:`/`to:`, not both");
@@ -337,39 +361,31 @@ std::vector<ScenarioCheck> read_checks(const Reader& parent) {
   return checks;
 }
 
-// Parses one scenario from an already-loaded YAML document.
-// Whether the SUMO option `name` names a file that SUMO writes (its outputs, dumps and logs).
-bool sumo_writes_file(const std::string& name) {
-  auto ends_with = [&](const std::string& tail) {
-    return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
-  };
-  return ends_with("-output") || ends_with("-dump") || name == "--log" || name == "-l" || name == "--error-log" ||
-         name == "--message-log" || name == "--save-state.files";
-}
-
-// SUMO's own outputs in sumo_args (--fcd-output, --tripinfo-output, --log, ...) must not name a
-// file of the scenario: SUMO would replace the network, a routes file or this very YAML.
-// Relative paths are SUMO's: from the working folder.
+// SUMO's own outputs in sumo_args must not name a file of the scenario: SUMO would replace the
+// network, a routes file or this very YAML. Which options write files cannot be told from their
+// names (SUMO has synonyms such as --tripinfo and outputs such as --device.rerouting.output), so
+// every value in sumo_args counts (see sumo_arg_values). A prefix that SUMO puts before every
+// output's name cannot be checked at all, so it is refused. Relative paths are SUMO's: from the
+// working folder.
 void check_sumo_outputs(const Reader& r, const Scenario& s) {
+  for (const std::string& arg : s.sumo_args) {
+    const std::string name = sumo_option_name(arg);
+    if (name.size() > 1 && name[0] == '-' && name.find("prefix") != std::string::npos)
+      r.fail(r.at("sumo_args"), "sumo_args",
+             "`" + name + "` puts a prefix before the names of SUMO's outputs, so bevsim cannot check that they "
+             "spare its own files; give each output's full path instead");
+  }
   std::vector<NamedPath> files = {{"the scenario file", s.file}, {"the network", s.network}};
   for (const std::string& f : s.routes) files.push_back({"a routes file", f});
   for (const std::string& f : s.additional) files.push_back({"an additional file", f});
-  for (std::size_t i = 0; i < s.sumo_args.size(); ++i) {
-    const std::string& arg = s.sumo_args[i];
-    const std::string name = sumo_option_name(arg);
-    if (!sumo_writes_file(name)) continue;
-    const std::size_t eq = arg.find('=');
-    const std::string value =
-        eq != std::string::npos ? arg.substr(eq + 1) : i + 1 < s.sumo_args.size() ? s.sumo_args[i + 1] : "";
-    if (!value.empty()) files.push_back({"SUMO's " + name, value, true});
-  }
   try {
-    check_distinct_files(files);
+    check_sumo_values_spare(s, files);
   } catch (const Error& e) {
     r.fail(r.at("sumo_args"), "sumo_args", e.what());
   }
 }
 
+// Parses one scenario from an already-loaded YAML document.
 Scenario read_scenario(const std::string& path, const YAML::Node& root) {
   Reader r(path, root);
   r.require_map("(scenario)");
@@ -399,6 +415,10 @@ Scenario read_scenario(const std::string& path, const YAML::Node& root) {
   if (s.step_length_s <= 0.0 || s.step_length_s > 1.0)
     r.fail(r.at("step_length_s"), "step_length_s",
            "must be in (0, 1] s, not " + r.at("step_length_s").Scalar());
+  if (!whole_milliseconds(s.step_length_s))
+    r.fail(r.at("step_length_s"), "step_length_s",
+           "must be a whole number of milliseconds (SUMO keeps time in ms and would round it), not " +
+               r.at("step_length_s").Scalar());
   if (s.duration_s < s.step_length_s)
     r.fail(r.at("duration_s"), "duration_s",
            "is shorter than one tick (step_length_s " + std::to_string(s.step_length_s) + " s)");
@@ -430,6 +450,48 @@ Scenario read_scenario(const std::string& path, const YAML::Node& root) {
 }
 
 }  // namespace
+
+std::vector<std::string> sumo_arg_values(const Scenario& s) {
+  std::vector<std::string> values;
+  for (const std::string& arg : s.sumo_args) {
+    std::string value;
+    if (!arg.empty() && arg[0] == '-') {
+      const std::size_t eq = arg.find('=');
+      if (eq == std::string::npos) continue;
+      value = arg.substr(eq + 1);
+    } else {
+      value = arg;
+    }
+    // SUMO's file lists are comma-separated.
+    for (std::size_t from = 0; from <= value.size();) {
+      const std::size_t comma = std::min(value.find(',', from), value.size());
+      if (comma > from) values.push_back(value.substr(from, comma - from));
+      from = comma + 1;
+    }
+  }
+  return values;
+}
+
+void check_sumo_values_spare(const Scenario& s, const std::vector<NamedPath>& files) {
+  const std::vector<std::string> values = sumo_arg_values(s);
+  if (values.empty()) return;
+  std::vector<std::pair<fs::path, const NamedPath*>> kept;
+  std::error_code ec;
+  for (const NamedPath& f : files) {
+    if (f.path.empty()) continue;
+    fs::path canonical = fs::weakly_canonical(f.path, ec);
+    if (!ec) kept.emplace_back(std::move(canonical), &f);
+  }
+  for (const std::string& value : values) {
+    const fs::path canonical = fs::weakly_canonical(value, ec);
+    if (ec) continue;
+    for (const auto& [path, file] : kept)
+      if (path == canonical)
+        throw Error("`" + value + "` is also " + file->what + " (" + file->path +
+                    "); SUMO could write over it (no value in sumo_args may name a file that bevsim reads or "
+                    "writes)");
+  }
+}
 
 std::vector<std::string> network_edge_ids(const std::string& network_path) {
   if (network_path.size() > 3 && network_path.compare(network_path.size() - 3, 3, ".gz") == 0)
@@ -467,6 +529,8 @@ void Scenario::validate() const {
         "must be in (0, " + std::to_string(static_cast<int>(kMaxScenarioDurationS)) + "] s");
   if (!std::isfinite(step_length_s) || step_length_s <= 0.0 || step_length_s > 1.0)
     bad("step_length_s", "must be in (0, 1] s");
+  if (!whole_milliseconds(step_length_s))
+    bad("step_length_s", "must be a whole number of milliseconds (SUMO keeps time in ms)");
   if (!std::isfinite(ego.depart_s) || ego.depart_s < 0.0 || ego.depart_s > kMaxEgoDepartS)
     bad("ego.depart_s",
         "must be in [0, " + std::to_string(static_cast<int>(kMaxEgoDepartS)) + "] s");

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/world/io.hpp"
+
 namespace bevsim {
 
 // Bounds the loader enforces, so that a typo cannot make a run that never ends: a scenario lasts
@@ -69,6 +71,14 @@ struct Scenario {
   // True when sumo_args sets the SUMO option `name` ("--x", as "--x v" or "--x=v").
   bool sets_sumo_option(const std::string& name) const;
 };
+
+// Every value in a scenario's sumo_args (the word after an option, the part after `=`, each item
+// of a comma-separated list): what SUMO may write to, since no list of SUMO's output options is
+// complete (synonyms, `--device.*.output`).
+std::vector<std::string> sumo_arg_values(const Scenario& s);
+// Throws bevsim::Error "`<value>` is also <what> (<path>); ..." when a value of s.sumo_args names
+// one of `files` (compared as SUMO would resolve it, from the working folder).
+void check_sumo_values_spare(const Scenario& s, const std::vector<NamedPath>& files);
 
 // The option name of a SUMO argument: "--x=v" and "--x" are both "--x".
 std::string sumo_option_name(const std::string& arg);

@@ -48,6 +48,9 @@ enum class ActorKind : std::uint8_t { vehicle = 0, pedestrian = 1, cyclist = 2 }
 const char* to_string(ActorKind kind);
 std::optional<ActorKind> actor_kind_from_string(const std::string& s);
 
+// m/s: faster than any SUMO actor. Readers of logs, plans and scenarios refuse speeds beyond it.
+inline constexpr double kMaxActorSpeedMps = 1000.0;
+
 // One traffic participant at one instant.
 struct Actor {
   std::string id;

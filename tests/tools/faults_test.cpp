@@ -25,6 +25,7 @@
 
 #include "sim/log/log.hpp"
 #include "sim/world/io.hpp"
+#include "tests/support/log_edit.hpp"
 #include "tests/tools/cli_support.hpp"
 
 namespace {
@@ -408,6 +409,11 @@ TEST(Faults, PredictSigtermKeepsTheEarlierPredictionWithItsOwnStrips) {
   const int status = reap(pid, 10.0);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << read_file(log);
   EXPECT_EQ(folder_contents(out), before) << "the killed predict changed the earlier prediction";
+  // It stopped at the next frame, said so, and took its scratch folder with it.
+  EXPECT_TRUE(log_has(log, "predict: stopped by Terminated")) << read_file(log);
+  for (const auto& entry : fs::directory_iterator(fs::path(out).parent_path()))
+    EXPECT_NE(entry.path().filename().string().rfind("predict-term.part-", 0), 0u)
+        << entry.path() << ": the stopped predict left its scratch folder";
 
   ASSERT_EQ(run_bevsim(command_line(model_actions), log + ".2"), 0) << read_file(log + ".2");
   EXPECT_EQ(nlohmann::json::parse(read_file(out + "/prediction.json"))["actions"], "model");
@@ -415,6 +421,47 @@ TEST(Faults, PredictSigtermKeepsTheEarlierPredictionWithItsOwnStrips) {
   for (const auto& entry : fs::directory_iterator(fs::path(out).parent_path()))
     EXPECT_NE(entry.path().filename().string().rfind("predict-term.part-", 0), 0u)
         << entry.path() << ": the scratch folder of the killed predict is left";
+}
+
+// render stops at the next frame on SIGINT: it says so, dies of the signal and leaves no scratch
+// folder; --out keeps the frames of the render before.
+TEST(Faults, RenderSigintStopsAtTheNextFrameAndLeavesNoScratch) {
+  const std::string out = tmp("render-int"), log = tmp("render-int.log"), scenario = tmp("render-long.yaml");
+  fs::remove_all(out);
+  std::ofstream(scenario) << "name: long\nnetwork: " << kRoot << "/scenarios/redlight_queue/redlight_queue.net.xml\n"
+                          << "routes: [" << kRoot << "/scenarios/redlight_queue/queue.trips.xml]\n"
+                          << "duration_s: 50\nego: {id: ego}\n";
+  ASSERT_EQ(run_bevsim("render " + scenario + " --duration 0.5 --out " + out, log + ".1"), 0) << read_file(log + ".1");
+  const auto before = folder_contents(out);
+  ASSERT_FALSE(before.empty());
+  const pid_t pid = spawn_bevsim({"render", scenario, "--scale", "8", "--out", out}, log);
+  ASSERT_TRUE(wait_until([&] { return log_has(log, "10 frames"); }, 60.0)) << read_file(log);
+  ::kill(pid, SIGINT);
+  const int status = reap(pid, 20.0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << "status " << status << ": " << read_file(log);
+  EXPECT_TRUE(log_has(log, "render: stopped by Interrupt")) << read_file(log);
+  EXPECT_EQ(folder_contents(out), before) << "the stopped render changed the earlier one";
+  for (const auto& entry : fs::directory_iterator(fs::path(out).parent_path()))
+    EXPECT_NE(entry.path().filename().string().rfind("render-int.part-", 0), 0u)
+        << entry.path() << ": the stopped render left its scratch folder";
+}
+
+// A record whose append into --out fails (here a trigger of the log refuses new runs) exits 2
+// with SQLite's reason and takes its folder of part logs with it.
+TEST(Faults, RecordWhoseAppendFailsLeavesNoPartLogs) {
+  const std::string dir = tmp("record-append"), log = tmp("record-append.log");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string db = dir + "/l.db";
+  std::ofstream(dir + "/s.yaml") << "name: s\nnetwork: " << kRoot << "/scenarios/redlight_queue/redlight_queue.net.xml\n"
+                                 << "routes: [" << kRoot << "/scenarios/redlight_queue/queue.trips.xml]\n"
+                                 << "duration_s: 2\nego: {id: ego}\n";
+  ASSERT_EQ(run_bevsim("record " + dir + "/s.yaml --min-scene-s 0 --out " + db, log + ".1"), 0) << read_file(log + ".1");
+  bevsim::test::exec_sql(db, "CREATE TRIGGER refuse BEFORE INSERT ON run BEGIN SELECT raise(abort, 'no more runs'); END");
+  std::ofstream(dir + "/s2.yaml") << read_file(dir + "/s.yaml").replace(0, 7, "name: t");
+  EXPECT_EQ(run_bevsim("record " + dir + "/s2.yaml --min-scene-s 0 --out " + db, log), 2) << read_file(log);
+  EXPECT_TRUE(log_has(log, "no more runs")) << read_file(log);
+  EXPECT_EQ(leftovers(dir), std::vector<std::string>{});
 }
 
 }  // namespace

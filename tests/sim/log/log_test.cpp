@@ -97,11 +97,12 @@ Recording make_recording(int n_frames, int n_actors, std::uint32_t seed, double 
     std::shuffle(f.signals.begin(), f.signals.end(), rng);
     r.frames.push_back(std::move(f));
   }
-  // Values that a lossy store would change: signed zero, a denormal, extremes, whole numbers.
+  // Values that a lossy store would change: signed zero, a denormal, all 17 digits of the
+  // farthest position a reader takes (1e10 m), whole numbers.
   r.frames[0].ego.accel = -0.0;
   r.frames[0].ego.pose.yaw = -0.0;
   r.frames[1].ego.pose.x = 4.9e-324;
-  r.frames[2].ego.pose.y = -1.7976931348623157e308;
+  r.frames[2].ego.pose.y = -9999999999.9999981;
   r.frames[3].ego.speed = 7.0;
   return r;
 }
@@ -561,11 +562,27 @@ TEST(LogTypes, AnOldLogWithTextInARealColumnIsAnErrorNamingIt) {
   EXPECT_EQ(count_rows(main_log, "frame"), 0) << "all or nothing";
 }
 
+// Two scenes of one ego over the same frames would count them twice: the writer refuses the
+// second (and the readers refuse such a log, tests/tools/bad_input_test.cpp).
+TEST(Log, OverlappingScenesOfOneEgoAreRefused) {
+  const std::string path = fresh_path("overlap");
+  LogWriter w = LogWriter::open(path);
+  const Recording r = make_recording(20, 2, 23);
+  w.begin_run(r.run);
+  for (const Frame& f : r.frames) w.add_frame(f);
+  w.add_scene({"ego", 0, 9});
+  w.add_scene({"ego", 10, 19});  // after it: fine
+  w.add_scene({"veh0", 5, 9});   // another ego: fine
+  const std::string msg = error_of([&] { w.add_scene({"ego", 9, 12}); });
+  EXPECT_NE(msg.find("add_scene(ego 'ego'): frames [9, 12] overlap the ego's scene over [0, 9]"), std::string::npos)
+      << msg;
+}
+
 TEST(LogTypes, ScenesOutsideTheirRunAndMissingFramesAreErrors) {
   const std::string path = fresh_path("tampered");
   {
     LogWriter w = LogWriter::open(path);
-    write_run(w, make_recording(20, 2, 23), {{"ego", 0, 19}, {"ego", 5, 9}});
+    write_run(w, make_recording(20, 2, 23), {{"ego", 0, 19}, {"veh0", 5, 9}});
   }
   EXPECT_EQ(summarize_log(LogReader::open(path)).scene_frames, 25);
   exec_sql(path, "UPDATE scene SET frame_count = 10000000 WHERE id = 2");
