@@ -1,7 +1,8 @@
 // libFuzzer target: `bevsim plan --in request.json --out traj.json` end to end: the CLI, the
 // request reader of tools/cmd_plan.cpp, planner::validate, planner::plan and the sampling.
 // cmd_plan.cpp keeps its reader to itself (an anonymous namespace), so this target builds the
-// real command: tools/main.cpp with its main() renamed, and cmd_plan.cpp as the only command.
+// real command: tools/main.cpp with its main() renamed, and cmd_plan.cpp as the only command. It
+// calls run_main(), which returns the exit code (main() ends the process with it).
 //
 // Checks, besides the sanitizers: the exit code is 0 or 2, and an error names the input file
 // (docs/STYLE.md: errors name the file and field).
@@ -13,7 +14,9 @@
 
 #include "tests/fuzz/fuzz_support.hpp"
 
-int bevsim_cli_main(int argc, char** argv);
+namespace bevsim::tools {
+int run_main(int argc, char** argv);
+}
 
 namespace {
 
@@ -25,7 +28,7 @@ int run_cli(const std::string& in, const std::string& out, std::string& message)
   const int saved = ::dup(2);
   const int capture = ::memfd_create("plan-stderr", 0);
   ::dup2(capture, 2);
-  const int rc = bevsim_cli_main(6, argv);
+  const int rc = bevsim::tools::run_main(6, argv);
   std::fflush(stderr);
   ::dup2(saved, 2);
   ::close(saved);
