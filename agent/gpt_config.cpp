@@ -103,9 +103,10 @@ std::optional<std::string> GptConfig::problem() const {
     if (!(s > 0.0) || !std::isfinite(s))
       return bad("motion_scale", "each of the 4 entries must be a positive number");
   if (batch_size < 1) return bad("batch_size", "must be >= 1");
-  if (!(lr > 0.0) || !std::isfinite(lr)) return bad("lr", "must be a positive number");
-  if (!(weight_decay >= 0.0) || !std::isfinite(weight_decay))
-    return bad("weight_decay", "must be >= 0");
+  // Beyond these, the first step's update overflows float32 (a non-finite loss, or a value that
+  // torch cannot convert).
+  if (!(lr > 0.0 && lr <= 10.0)) return bad("lr", "must be in (0, 10]");
+  if (!(weight_decay >= 0.0 && weight_decay <= 100.0)) return bad("weight_decay", "must be in [0, 100]");
   if (!(adam_eps > 0.0) || !std::isfinite(adam_eps)) return bad("adam_eps", "must be > 0");
   if (!(adam_beta1 >= 0.0 && adam_beta1 < 1.0)) return bad("adam_beta1", "must be in [0, 1)");
   if (!(adam_beta2 >= 0.0 && adam_beta2 < 1.0)) return bad("adam_beta2", "must be in [0, 1)");

@@ -30,15 +30,17 @@ Limits Limits::from_vtype(double accel, double decel, double emergency_decel, do
 double Limits::max_curvature() const { return std::tan(steer_max) / wheelbase; }
 
 std::string Limits::validate() const {
-  if (!positive(v_max)) return "limits.v_max: must be finite and > 0";
-  if (!positive(accel)) return "limits.accel: must be finite and > 0";
-  if (!positive(decel)) return "limits.decel: must be finite and > 0";
-  if (!std::isfinite(emergency_decel) || !(emergency_decel >= decel))
-    return "limits.emergency_decel: must be finite and >= limits.decel";
-  if (!positive(lat_accel)) return "limits.lat_accel: must be finite and > 0";
+  // No vehicle is faster than 1000 m/s or accelerates beyond 1e4 m/s^2 (plan bounds v0 and a0
+  // the same way).
+  if (!positive(v_max) || v_max > 1000.0) return "limits.v_max: must be in (0, 1000] m/s";
+  if (!positive(accel) || accel > 1e4) return "limits.accel: must be in (0, 1e4] m/s^2";
+  if (!positive(decel) || decel > 1e4) return "limits.decel: must be in (0, 1e4] m/s^2";
+  if (!std::isfinite(emergency_decel) || !(emergency_decel >= decel) || emergency_decel > 1e4)
+    return "limits.emergency_decel: must be >= limits.decel and at most 1e4 m/s^2";
+  if (!positive(lat_accel) || lat_accel > 1e4) return "limits.lat_accel: must be in (0, 1e4] m/s^2";
   if (!std::isfinite(steer_max) || !(steer_max > 0.0) || !(steer_max < M_PI / 2))
     return "limits.steer_max: must be in (0, pi/2)";
-  if (!positive(wheelbase) || wheelbase > 100.0) return "limits.wheelbase: must be finite, > 0 and at most 100 m";
+  if (!(wheelbase >= 0.1 && wheelbase <= 100.0)) return "limits.wheelbase: must be in [0.1, 100] m";
   if (!std::isfinite(creep_speed) || !(creep_speed >= 0.0) || creep_speed > v_max)
     return "limits.creep_speed: must be finite, >= 0 and at most limits.v_max";
   return "";

@@ -82,6 +82,7 @@ int regress_command(const RegressArgs& args) {
                                   {"--junit", args.junit, true},
                                   {"--tolerance", args.tolerance}};
   for (const NamedPath& output : run_output_files(args.out)) files.push_back(output);
+  for (const NamedPath& output : trajectory_outputs(args.out, suite)) files.push_back(output);
   for (const NamedPath& input : suite_inputs(suite)) files.push_back(input);
   check_distinct_files(files);
   if (args.policy.rfind("gpt:", 0) == 0) files.push_back({"the model", args.policy.substr(4)});
@@ -204,6 +205,9 @@ const CommandRegistration merge_registration(
           ->check(existing_file());
       app.add_option("--out,-o", args->out, "merged results.json")->capture_default_str();
       return [args] {
+        std::vector<NamedPath> files = {{"--out", args->out, true}};
+        for (const std::string& path : args->inputs) files.push_back({"an input", path});
+        check_distinct_files(files);
         prepare_output_file(args->out, "--out");
         std::vector<std::pair<std::string, nlohmann::json>> docs;
         for (const std::string& path : args->inputs)

@@ -36,6 +36,7 @@ int run_command(const RunArgs& args) {
   check_distinct_files(files);
   Suite suite = load_suite(args.input);
   files = run_output_files(args.out);
+  for (const NamedPath& output : trajectory_outputs(args.out, suite)) files.push_back(output);
   for (const NamedPath& input : suite_inputs(suite)) files.push_back(input);
   check_distinct_files(files);
   if (args.policy.rfind("gpt:", 0) == 0) files.push_back({"the model", args.policy.substr(4)});

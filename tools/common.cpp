@@ -161,6 +161,14 @@ std::vector<NamedPath> run_output_files(const std::string& dir) {
   return {{"--out's results.json", dir + "/results.json", true}, {"--out's run.json", dir + "/run.json", true}};
 }
 
+std::vector<NamedPath> trajectory_outputs(const std::string& dir, const Suite& suite) {
+  std::vector<NamedPath> files;
+  for (const SuiteItem& item : suite.items)
+    files.push_back({"--out's trajectory of " + item.scenario.name + " seed " + std::to_string(item.seed),
+                     path_inside(dir, trajectory_file(item.scenario.name, item.seed)), true});
+  return files;
+}
+
 std::vector<NamedPath> suite_inputs(const Suite& suite) {
   std::vector<NamedPath> files = {{"the suite", suite.file}};
   for (const SuiteItem& item : suite.items) {

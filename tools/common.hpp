@@ -58,6 +58,8 @@ std::vector<NamedPath> run_output_files(const std::string& dir);
 // The files a suite reads (its own file, and each scenario's YAML, network, routes and additional
 // files), for check_distinct_files against a command's outputs.
 std::vector<NamedPath> suite_inputs(const Suite& suite);
+// DIR/trajectories/<name>-s<seed>.json of every item, the files write_run_outputs writes.
+std::vector<NamedPath> trajectory_outputs(const std::string& dir, const Suite& suite);
 
 // --seed N for every scenario: each item gets seed N, and a suite's several seeds of a scenario
 // become one item (so that no run is made twice). A negative seed keeps the suite's seeds.

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -267,7 +268,16 @@ const std::set<std::string>& owned_sumo_options() {
                                               "--save-configuration",
                                               "--save-config",  // SUMO's synonym
                                               "--save-template",
-                                              "--save-schema"};
+                                              "--save-schema",
+                                              // print and exit, or wait for a TraCI client forever
+                                              "-?",
+                                              "--help",
+                                              "-V",
+                                              "--version",
+                                              "--print-options",
+                                              "--remote-port",
+                                              "--num-clients",
+                                              "--abs-rand"};  // SUMO's synonym of --random
   return owned;
 }
 
@@ -436,7 +446,7 @@ Scenario read_scenario(const std::string& path, const YAML::Node& root) {
   s.sumo_args = r.strings("sumo_args", "sumo_args");
   for (const std::string& arg : s.sumo_args)
     if (owned_sumo_options().count(sumo_option_name(arg)))
-      r.fail(r.at("sumo_args"), "sumo_args", "`" + arg + "` is set by bevsim itself");
+      r.fail(r.at("sumo_args"), "sumo_args", "`" + arg + "` is set by bevsim itself, or would keep SUMO from running the scenario");
   check_sumo_outputs(r, s);
   if (!s.ego.existing) check_ego_edges(r, s.ego, s.network);
   s.checks = read_checks(r);
@@ -472,6 +482,35 @@ std::vector<std::string> sumo_arg_values(const Scenario& s) {
   return values;
 }
 
+namespace {
+
+// A file name as SUMO opens it: a leading `~` is the home folder, and `${NAME}` an environment
+// variable (SUMO's FileHelpers expand both).
+std::string as_sumo_opens(const std::string& value) {
+  std::string out;
+  std::size_t at = 0;
+  if (value.rfind("~/", 0) == 0 || value == "~") {
+    const char* home = std::getenv("HOME");
+    out = home ? home : "";
+    at = 1;
+  }
+  while (at < value.size()) {
+    const std::size_t open = value.find("${", at);
+    const std::size_t close = open == std::string::npos ? open : value.find('}', open);
+    if (close == std::string::npos) {
+      out += value.substr(at);
+      break;
+    }
+    out += value.substr(at, open - at);
+    const char* env = std::getenv(value.substr(open + 2, close - open - 2).c_str());
+    out += env ? env : "";
+    at = close + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
 void check_sumo_values_spare(const Scenario& s, const std::vector<NamedPath>& files) {
   const std::vector<std::string> values = sumo_arg_values(s);
   if (values.empty()) return;
@@ -482,12 +521,15 @@ void check_sumo_values_spare(const Scenario& s, const std::vector<NamedPath>& fi
     fs::path canonical = fs::weakly_canonical(f.path, ec);
     if (!ec) kept.emplace_back(std::move(canonical), &f);
   }
-  for (const std::string& value : values) {
+  for (const std::string& written : values) {
+    const std::string value = as_sumo_opens(written);
     const fs::path canonical = fs::weakly_canonical(value, ec);
     if (ec) continue;
+    // The same file by another name too: a hard link, or a path through a symbolic link.
+    const bool exists = fs::exists(value, ec);
     for (const auto& [path, file] : kept)
-      if (path == canonical)
-        throw Error("`" + value + "` is also " + file->what + " (" + file->path +
+      if (path == canonical || (exists && fs::equivalent(value, path, ec)))
+        throw Error("`" + written + "` is also " + file->what + " (" + file->path +
                     "); SUMO could write over it (no value in sumo_args may name a file that bevsim reads or "
                     "writes)");
   }
@@ -538,7 +580,7 @@ void Scenario::validate() const {
   if (seed < 0) bad("seed", "must be >= 0");
   for (const std::string& arg : sumo_args)
     if (owned_sumo_options().count(sumo_option_name(arg)))
-      bad("sumo_args", "`" + arg + "` is set by bevsim itself");
+      bad("sumo_args", "`" + arg + "` is set by bevsim itself, or would keep SUMO from running the scenario");
 }
 
 Scenario load_scenario(const std::string& path) {

@@ -272,7 +272,7 @@ TEST(Limits, FromVtypeMirrorsSumosPassenger) {
   EXPECT_DOUBLE_EQ(truck.wheelbase, 7.2);
   EXPECT_EQ(truck.validate(), "");
   EXPECT_EQ(Limits::from_vtype(0.0, 4.5, 9.0, 5.0, 55.55).validate(),
-            "limits.accel: must be finite and > 0");
+            "limits.accel: must be in (0, 1e4] m/s^2");
 }
 
 TEST(Limits, EveryBoundIsCheckedAtTheKnots) {

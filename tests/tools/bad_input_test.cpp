@@ -1351,6 +1351,57 @@ std::vector<Case> cases() {
        2,
        {"{dir}/s.yaml: sumo_args: `{dir}/l.db` is also --out"},
        {{"s.yaml", scenario("name: s", "sumo_args: [--fcd-output, {dir}/l.db]\n")}}},
+      // ---- found by the eighth hostile run (each fixed since) ------------------------------------
+      {"SumoRemotePortWaitsForever",  // libsumo would wait for a TraCI client
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:7: sumo_args: `--remote-port` is set by bevsim itself, or would keep SUMO from running"},
+       {{"s.yaml", scenario("name: s", "sumo_args: [--remote-port, '8813']\n")}}},
+      {"SumoAbsRandIsRandom",
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:7: sumo_args: `--abs-rand` is set by bevsim itself"},
+       {{"s.yaml", scenario("name: s", "sumo_args: [--abs-rand]\n")}}},
+      {"SumoOutputThroughAHardLink",
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:7: sumo_args: `{dir}/hl.xml` is also the network"},
+       {{"s.yaml", "name: s\nnetwork: net.xml\nroutes: [" + kTrips +
+                       "]\nduration_s: 2\nego:\n  id: ego\nsumo_args: [--tripinfo-output, {dir}/hl.xml]\n"}},
+       [](const std::string& dir) {
+         fs::copy_file(substitute(kNet, dir), dir + "/net.xml");
+         fs::create_hard_link(dir + "/net.xml", dir + "/hl.xml");
+       }},
+      {"SumoOutputThroughAnEnvironmentVariable",
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:7: sumo_args: `${BEVSIM_TEST_DIR}/net.xml` is also the network"},
+       {{"s.yaml", "name: s\nnetwork: net.xml\nroutes: [" + kTrips +
+                       "]\nduration_s: 2\nego:\n  id: ego\nsumo_args: [--tripinfo-output, '${BEVSIM_TEST_DIR}/net.xml']\n"}},
+       [](const std::string& dir) {
+         fs::copy_file(substitute(kNet, dir), dir + "/net.xml");
+         setenv("BEVSIM_TEST_DIR", dir.c_str(), 1);  // the bevsim child inherits it
+       }},
+      {"MergeOutIsAnInput",
+       "merge {dir}/a.json {dir}/b.json --out {dir}/a.json",
+       2,
+       {"--out: {dir}/a.json is also an input ({dir}/a.json)"},
+       {{"a.json", results([](json&) {})}, {"b.json", results([](json&) {})}}},
+      {"RegressJunitIsATrajectoryOfTheRun",
+       regress + "--baseline {fx}/results.json --junit {dir}/out/trajectories/bad_ok-s1.json",
+       2,
+       {"--out's trajectory of", "is also --junit ({dir}/out/trajectories/bad_ok-s1.json)"}},
+      {"PlanAccelBeyondAnyVehicle",
+       "plan --in {dir}/p.json",
+       2,
+       {"limits.accel: must be in (0, 1e4] m/s^2"},
+       {{"p.json", R"({"initial": {"x": 0, "y": 0, "vx": 1, "vy": 0}, "waypoints": [[1, 0]], "dt": 0.1, "limits": {"accel": 1e300}})"}}},
+      {"TrainLearningRateHuge",
+       "train --data {dir}/l.db --config {dir}/c.yaml --out {dir}/m.pt --steps 1",
+       2,
+       {"{dir}/c.yaml", "lr", "must be in (0, 10]"},
+       {{"c.yaml", "preset: tiny\nlr: 1e300\n"}},
+       [](const std::string& dir) { write_log(dir + "/l.db"); }},
       {"StepLengthNotWholeMilliseconds",
        run + "{dir}/s.yaml",
        2,

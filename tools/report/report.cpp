@@ -199,9 +199,8 @@ ReportSummary write_report(const std::vector<std::string>& paths, const ReportOp
           map_notes[scenario_file] = "map unavailable: scenario file not found: " + scenario_file;
         } else {
           try {
-            const Scenario scenario = load_scenario(scenario_file);
-            SumoWorld world(scenario, g.seed);
-            maps[scenario_file] = world.road_map();
+            // The network alone: the scenario's sumo_args (outputs, ports) play no part in a map.
+            maps[scenario_file] = load_road_map(load_scenario(scenario_file).network);
           } catch (const Error& e) {
             maps[scenario_file] = std::nullopt;
             map_notes[scenario_file] = std::string("map unavailable: ") + e.what();
