@@ -63,6 +63,7 @@ Tolerance read_tolerance(const YamlReader& r, const std::string& field, Toleranc
     if (b != "higher" && b != "lower")
       r.fail(r.at("better"), field + ".better", "must be `higher` or `lower`, not `" + b + "`");
     t.higher_is_better = b == "higher";
+    t.direction_given = true;
   }
   return t;
 }
@@ -77,10 +78,15 @@ bool higher_is_better_by_default(const std::string& key) {
 }  // namespace
 
 Tolerance ToleranceTable::for_metric(const std::string& key) const {
-  for (const auto& [pattern, tol] : rules)
-    if (wildcard_match(pattern, key)) return tol;
   Tolerance t = default_tolerance;
-  t.higher_is_better = higher_is_better_by_default(key);
+  for (const auto& [pattern, tol] : rules)
+    if (wildcard_match(pattern, key)) {
+      t = tol;
+      break;
+    }
+  // A rule without `better:` keeps the metric's own direction: `*@full: {abs: 0.01}` must not
+  // turn a fall in progress into an improvement.
+  if (!t.direction_given) t.higher_is_better = higher_is_better_by_default(key);
   return t;
 }
 
@@ -89,9 +95,14 @@ ToleranceTable load_tolerances(const std::string& path) {
   if (!r.node().IsMap()) r.fail("(file)", "expected a mapping with `default` and `metrics`");
   r.only_keys({"default", "metrics"});
   ToleranceTable table;
-  if (r.has("default"))
-    table.default_tolerance =
-        read_tolerance(YamlReader(path, r.at("default")), "default", table.default_tolerance);
+  if (r.has("default")) {
+    const YamlReader d(path, r.at("default"));
+    table.default_tolerance = read_tolerance(d, "default", table.default_tolerance);
+    if (table.default_tolerance.direction_given)
+      d.fail(d.at("better"), "default.better",
+             "one direction for every metric would make more collisions an improvement; give `better:` in "
+             "the rules of the metrics it is meant for");
+  }
   if (r.has("metrics")) {
     const YAML::Node metrics = r.at("metrics");
     if (!metrics.IsMap())
@@ -99,10 +110,8 @@ ToleranceTable load_tolerances(const std::string& path) {
     for (const auto& m : metrics) {
       const std::string name = m.first.Scalar();
       if (name.empty()) r.fail(m.first, "metrics", "an empty metric pattern");
-      Tolerance base = table.default_tolerance;
-      base.higher_is_better = higher_is_better_by_default(name);
       table.rules.emplace_back(name,
-                               read_tolerance(YamlReader(path, m.second), "metrics." + name, base));
+                               read_tolerance(YamlReader(path, m.second), "metrics." + name, table.default_tolerance));
     }
   }
   return table;

@@ -15,13 +15,14 @@ struct Tolerance {
   double abs = 1e-6;
   double rel = 0.0;
   bool higher_is_better = false;
+  bool direction_given = false;  // `better:` was written; else each metric's own direction
 };
 
 // Per-metric tolerances. Patterns are metric keys with `*` wildcards (`CR@*`, `L2@full`); the
 // first matching rule wins, else `default_tolerance`. `progress` and `min_ttc` are
 // higher-is-better unless a rule says otherwise.
 struct ToleranceTable {
-  Tolerance default_tolerance{0.05, 0.05, false};
+  Tolerance default_tolerance{0.05, 0.05, false, false};
   std::vector<std::pair<std::string, Tolerance>> rules;
   Tolerance for_metric(const std::string& key) const;
 };

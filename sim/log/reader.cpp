@@ -392,6 +392,16 @@ void LogReader::check_stored_frames() const {
                 column_text(v, 7) + " m/s, accel " + column_text(v, 8) + " m/s^2: " + kActorRange);
   }
   if (rc != SQLITE_DONE && rc != SQLITE_ROW) c.fail("cannot check the actor states");
+  // Every frame of a scene holds its ego (the frame reader refuses one without, for the frames it
+  // reads).
+  Stmt egos(c,
+            "SELECT s.id, s.ego_id, f.id FROM scene s JOIN frame f ON f.run_id = s.run_id AND f.idx BETWEEN "
+            "s.first_frame AND s.last_frame WHERE NOT EXISTS (SELECT 1 FROM actor_state a WHERE a.frame_id = f.id AND "
+            "a.actor_id = s.ego_id) LIMIT 1");
+  if ((rc = sqlite3_step(egos.get())) == SQLITE_ROW)
+    throw Error(c.path + ": corrupt log: scene " + column_text(egos.get(), 0) + ": ego '" + column_text(egos.get(), 1) +
+                "' is missing from frame id " + column_text(egos.get(), 2));
+  if (rc != SQLITE_DONE && rc != SQLITE_ROW) c.fail("cannot check the scenes' egos");
 }
 
 FrameCursor LogReader::frames(std::int64_t scene_id, std::int64_t offset,

@@ -1382,6 +1382,20 @@ std::vector<Case> cases() {
          fs::copy_file(substitute(kNet, dir), dir + "/net.xml");
          setenv("BEVSIM_TEST_DIR", dir.c_str(), 1);  // the bevsim child inherits it
        }},
+      {"LogsInfoEgoMissingFromAFrame",  // eval-open refused it, logs info counted it
+       "logs info {dir}/l.db",
+       2,
+       {"{dir}/l.db: corrupt log: scene 1: ego 'ego' is missing from frame id 42"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         exec_sql(dir + "/l.db", "DELETE FROM actor_state WHERE frame_id = 42 AND actor_id = 'ego'");
+       }},
+      {"RegressWildcardRuleKeepsTheMetricsDirection",  // `better:` for all is refused instead
+       regress + "--baseline {fx}/results.json --tolerance {dir}/t.yaml",
+       2,
+       {"{dir}/t.yaml:1: default.better: one direction for every metric would make more collisions an improvement"},
+       {{"t.yaml", "default: {better: higher}\n"}}},
       {"MergeOutIsAnInput",
        "merge {dir}/a.json {dir}/b.json --out {dir}/a.json",
        2,

@@ -186,12 +186,27 @@ TEST(Regress, ToleranceFileRulesAndErrors) {
       {"metrics: [a]\n", ":1: metrics: expected a mapping"},
       {"defaults: {abs: 1}\n", ":1: defaults: unknown field"},
       {"default: {better: sideways}\n", ":1: default.better: must be `higher` or `lower`"},
+      {"default: {better: higher}\n", ":1: default.better: one direction for every metric"},
   };
   for (const auto& [text, expected] : bad) {
     std::ofstream(dir + "/case.yaml") << text;
     const std::string msg = error_of([&] { load_tolerances(dir + "/case.yaml"); });
     EXPECT_NE(msg.find(dir + "/case.yaml" + expected), std::string::npos) << text << " -> " << msg;
   }
+  // A rule without `better:` keeps each metric's own direction, whatever its pattern: a fall in
+  // progress stays a regression under `*@full`, a rise in CR too.
+  std::ofstream(dir + "/wild.yaml") << "metrics:\n  \"*@full\": {abs: 0.01}\n";
+  const ToleranceTable wild = load_tolerances(dir + "/wild.yaml");
+  EXPECT_TRUE(wild.for_metric("progress@full").higher_is_better);
+  EXPECT_FALSE(wild.for_metric("CR@full").higher_is_better);
+  const Comparison fell = compare_results(doc({scenario("a", 1, {{"progress@full", 100.0}})}),
+                                          doc({scenario("a", 1, {{"progress@full", 40.4}})}), wild);
+  ASSERT_EQ(fell.regressions.size(), 1u);
+  EXPECT_EQ(fell.regressions[0].metric, "progress@full");
+  EXPECT_TRUE(fell.improvements.empty());
+  // A rule's own `better:` wins.
+  std::ofstream(dir + "/own.yaml") << "metrics:\n  \"progress@*\": {better: lower}\n";
+  EXPECT_FALSE(load_tolerances(dir + "/own.yaml").for_metric("progress@full").higher_is_better);
   // A rule that matches no metric of the comparison is noted (a typo in a pattern).
   std::ofstream(dir + "/typo.yaml") << "metrics:\n  \"CR @*\": {abs: 0}\n";
   EXPECT_EQ(compare_results(base, cur, load_tolerances(dir + "/typo.yaml")).unused_rules,
