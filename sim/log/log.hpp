@@ -91,7 +91,8 @@ class LogWriter {
  public:
   // Creates the file (and its parent folders) or opens an existing log for appending. Throws
   // bevsim::Error naming the path and the reason: not a SQLite file, not a bevsim log, another
-  // format version, or a SQLite failure.
+  // format version, or a SQLite failure. A file it created and could not make a log of (a full
+  // disk) is removed.
   static LogWriter open(const std::string& path);
 
   LogWriter(LogWriter&&) noexcept;
@@ -129,6 +130,7 @@ class LogWriter {
  private:
   struct Impl;
   explicit LogWriter(std::unique_ptr<Impl> impl);
+  static LogWriter open_log(const std::string& path);  // open() without the clean-up
   std::unique_ptr<Impl> impl_;
 };
 

@@ -1,6 +1,9 @@
 // LogReader and FrameCursor: scenes and their frames read back from a log, checked as they
 // are read (a missing frame, an out-of-range kind or a foreign file is an error naming it).
+#include <unistd.h>
+
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -261,7 +264,29 @@ LogReader LogReader::open(const std::string& path) {
   if (!fs::is_regular_file(path, ec)) throw Error(path + ": cannot open log: not a regular file");
   check_sqlite_header(path);
   auto impl = std::make_shared<Impl>();
-  impl->c = open_connection(path, SQLITE_OPEN_READONLY);
+  // A log in WAL mode needs its -shm file to be read, which SQLite cannot create in a read-only
+  // folder (a mounted dataset, an archive). A log that was closed properly has no -wal file, so
+  // it is read as an immutable file there.
+  const fs::path folder = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
+  if (::access(folder.c_str(), W_OK) != 0 && !fs::exists(path + "-shm", ec)) {
+    if (fs::exists(path + "-wal", ec))
+      throw Error(path + ": cannot read log: its folder is read-only, and SQLite must create " + path +
+                  "-shm to read the -wal file beside it; copy both to a writable folder");
+    std::string uri = "file:";
+    for (const unsigned char ch : fs::absolute(path, ec).string()) {
+      if (std::isalnum(ch) || std::strchr("/-_.~", ch)) {
+        uri += static_cast<char>(ch);
+      } else {
+        char hex[4];
+        std::snprintf(hex, sizeof hex, "%%%02X", ch);
+        uri += hex;
+      }
+    }
+    impl->c = open_connection(uri + "?immutable=1", SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);
+    impl->c->path = path;
+  } else {
+    impl->c = open_connection(path, SQLITE_OPEN_READONLY);
+  }
   const auto meta = read_meta(*impl->c);
   const auto get = [&](const char* key) {
     const auto it = meta.find(key);

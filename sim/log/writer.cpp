@@ -152,6 +152,21 @@ LogWriter::~LogWriter() {
 LogWriter LogWriter::open(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
+  const bool created = !fs::exists(path, ec);
+  try {
+    return open_log(path);
+  } catch (const Error&) {
+    // A log that could not be made (a full disk) leaves no empty SQLite file behind.
+    if (created) {
+      for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(path + suffix, ec);
+    }
+    throw;
+  }
+}
+
+LogWriter LogWriter::open_log(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
   if (fs::exists(path, ec)) {
     check_sqlite_header(path);
   } else if (fs::path(path).has_parent_path()) {

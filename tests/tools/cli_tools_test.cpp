@@ -351,8 +351,8 @@ TEST(CliTrain, ResumeContinuesExactlyAsAnUninterruptedRun) {
   const std::string run = tmp("gpt-run");
   ASSERT_EQ(run_bevsim(
                 "run " + kRoot +
-                    "/scenarios/redlight_queue/redlight_queue.yaml --duration 2 --policy gpt:" + a +
-                    ".w --out " + run,
+                    "/scenarios/redlight_queue/redlight_queue.yaml --duration 2 --policy gpt:" + a_weights +
+                    " --out " + run,
                 run + ".log"),
             0)
       << bevsim::read_file(run + ".log");

@@ -73,8 +73,9 @@ std::vector<Vec2> read_path(const json& j, const std::string& field, const std::
     if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
       throw Error(where + ": " + field + "[" + std::to_string(i) + "]: expected [x, y] numbers");
     const Vec2 v(p[0].get<double>(), p[1].get<double>());
-    if (!std::isfinite(v.x()) || !std::isfinite(v.y()))
-      throw Error(where + ": " + field + "[" + std::to_string(i) + "]: not finite");
+    // Log readers take positions within 1e10 m (sim/log/reader.cpp); no run goes farther.
+    if (!(std::abs(v.x()) <= 1e10 && std::abs(v.y()) <= 1e10))
+      throw Error(where + ": " + field + "[" + std::to_string(i) + "]: not a position within 1e10 m");
     out.push_back(v);
   }
   return out;

@@ -166,6 +166,12 @@ ReportSummary write_report(const std::vector<std::string>& paths, const ReportOp
                                     std::to_string(r.seed) + " appears twice");
       g.results[i] = &r;
       g.traces[i] = load_trajectory(inputs[i].results_path, r.name, r.seed);
+      // A trajectory of another run (another policy or seed) would be drawn as this one's.
+      if (g.traces[i] && ((!g.traces[i]->policy.empty() && !r.policy.empty() && g.traces[i]->policy != r.policy) || g.traces[i]->seed != r.seed))
+        throw Error(trace_path(inputs[i].results_path, r.name, r.seed) + ": a trajectory of policy " +
+                    g.traces[i]->policy + " seed " + std::to_string(g.traces[i]->seed) + ", but " +
+                    inputs[i].results_path + " holds " + r.name + " of policy " + r.policy + " seed " +
+                    std::to_string(r.seed) + "; was the folder mixed with another run's?");
       if (!g.traces[i] && r.status == "ok")
         notes.push_back(inputs[i].label + ": no trajectory file for " + r.name + " seed " + std::to_string(r.seed) +
                         " (" + trace_path(inputs[i].results_path, r.name, r.seed) + ")");
