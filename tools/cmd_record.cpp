@@ -163,8 +163,10 @@ int record_command(const RecordArgs& args) {
       const ScenarioResult& r = finished[appended];
       const std::string part = part_of(todo[appended]);
       if (r.status == "ok") {
-        writer.append_log(part);
+        // The settings row goes first: a record killed between the two then leaves a row without
+        // its run (recorded again on --resume), never a run without its row (refused).
         writer.set_meta(settings_key(todo[appended]), settings_of(todo[appended]).dump());
+        writer.append_log(part);
         total.frames += r.ticks;
         total.scenes += static_cast<long>(r.counters.at("scenes"));
         total.scene_hours += r.counters.at("scene_hours");
