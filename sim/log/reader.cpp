@@ -25,15 +25,23 @@ namespace {
 // speed beyond 1000 m/s, an acceleration beyond 1e6 m/s^2 (1000 m/s gained in SUMO's shortest
 // step, 1 ms), a position beyond 1e10 m (SUMO's own "invalid" position, -2^30 m, stays inside)
 // or a heading beyond 4 pi (the recorder wraps it to (-pi, pi]). Samples from such a row would
-// be garbage. The SQL of check_stored_frames says the same (kActorRangeSql).
+// be garbage. check_stored_frames tests the same bounds in SQL (actor_range_sql).
+constexpr double kMaxLengthM = 100, kMaxWidthM = 20, kMaxSpeedMps = 1000, kMaxAccelMps2 = 1e6,
+                 kMaxCoordinateM = 1e10, kMaxYawRad = 4 * M_PI;
 bool within_actor_range(const Actor& a) {
-  return a.length > 0 && a.length <= 100 && a.width > 0 && a.width <= 20 && std::abs(a.speed) <= 1000 &&
-         std::abs(a.accel) <= 1e6 && std::abs(a.pose.x) <= 1e10 && std::abs(a.pose.y) <= 1e10 &&
-         std::abs(a.pose.yaw) <= 4 * M_PI;
+  return a.length > 0 && a.length <= kMaxLengthM && a.width > 0 && a.width <= kMaxWidthM &&
+         std::abs(a.speed) <= kMaxSpeedMps && std::abs(a.accel) <= kMaxAccelMps2 &&
+         std::abs(a.pose.x) <= kMaxCoordinateM && std::abs(a.pose.y) <= kMaxCoordinateM &&
+         std::abs(a.pose.yaw) <= kMaxYawRad;
 }
-constexpr const char* kActorRangeSql =
-    "length > 0 AND length <= 100 AND width > 0 AND width <= 20 AND abs(speed) <= 1000 AND abs(accel) <= 1e6 "
-    "AND abs(x) <= 1e10 AND abs(y) <= 1e10 AND abs(yaw) <= 12.566370614359172";
+std::string actor_range_sql() {
+  char sql[512];
+  std::snprintf(sql, sizeof sql,
+                "length > 0 AND length <= %.17g AND width > 0 AND width <= %.17g AND abs(speed) <= %.17g AND "
+                "abs(accel) <= %.17g AND abs(x) <= %.17g AND abs(y) <= %.17g AND abs(yaw) <= %.17g",
+                kMaxLengthM, kMaxWidthM, kMaxSpeedMps, kMaxAccelMps2, kMaxCoordinateM, kMaxCoordinateM, kMaxYawRad);
+  return sql;
+}
 constexpr const char* kActorRange =
     "out of any SUMO actor's range (size in (0, 100] x (0, 20] m, speed below 1000 m/s, acceleration below 1e6 "
     "m/s^2, position within 1e10 m, heading within 4 pi)";
@@ -406,7 +414,7 @@ void LogReader::check_stored_frames() const {
                "abs(speed), abs(accel), abs(length), abs(width)) > 1.7976931348623157e308 FROM actor_state WHERE "
                "max(abs(x), abs(y), abs(yaw), abs(speed), abs(accel), abs(length), abs(width)) > "
                "1.7976931348623157e308 OR NOT (" +
-               std::string(kActorRangeSql) + ") LIMIT 1")
+               actor_range_sql() + ") LIMIT 1")
                   .c_str());
   if ((rc = sqlite3_step(values.get())) == SQLITE_ROW) {
     sqlite3_stmt* v = values.get();

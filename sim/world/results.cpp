@@ -194,7 +194,8 @@ ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
   // A tick lasts at most 1 s (step_length_s is in (0, 1]) and no actor is faster than
   // kMaxActorSpeedMps: nothing in a run happens later, or goes farther, than its ticks allow.
   if (j.contains("ticks")) {
-    const double longest_s = static_cast<double>(r.ticks) * 1.0;
+    constexpr double kLongestTickS = 1.0;  // step_length_s is in (0, 1]
+    const double longest_s = static_cast<double>(r.ticks) * kLongestTickS;
     for (std::size_t i = 0; i < r.events.size(); ++i)
       if (r.events[i].t > longest_s)
         throw Error("events[" + std::to_string(i) + "].t: " + json_text(r.events[i].t) + " s is after the run's end (" +
