@@ -30,6 +30,7 @@ void IdmParams::validate() const {
   positive(lookahead_m, "lookahead_m");
   positive(path_half_width_m, "path_half_width_m");
   positive(crossing_horizon_s, "crossing_horizon_s");
+  positive(max_lat_accel_mps2, "max_lat_accel_mps2");
 }
 
 // ---- the policy ----
@@ -49,6 +50,7 @@ Decision IdmPolicy::decide(const PolicyInput& input) {
     // The lanes' polylines with their corners rounded, so that the waypoints turn as a car can.
     path_ = smooth_corners(build_route_path(*input.map, *input.ego_route, ego.pose));
     have_path_ = path_.points.size() >= 2;
+    curve_limits_ = curve_speed_limits(path_, params_.max_lat_accel_mps2);
     if (have_path_) near = path_.project(ego.pose.position());
   }
   // A route whose closest lane is far away (the ego left it) is no path to follow.
@@ -95,6 +97,10 @@ Decision IdmPolicy::decide(const PolicyInput& input) {
       }
     }
   }
+  // The end of the path is the end of the route (or of the road the map knows): the ego stops
+  // there, as a driver who has arrived does (SUMO takes its own arrivals out of the network),
+  // instead of driving on past the last lane into what is no road.
+  consider(path_.length() + params_.min_gap_m, 0.0);
   // 2. Signals: stop at the end of a path lane whose signal is red, or yellow when the ego
   //    can still stop comfortably before the line.
   std::map<std::string, SignalColor> signal_of;
@@ -109,13 +115,43 @@ Decision IdmPolicy::decide(const PolicyInput& input) {
     consider(s_end + params_.min_gap_m - 0.5, 0.0);  // the line itself, not s0 behind it
   }
 
-  // 3. Roll the IDM forward over the horizon.
+  // 3. Roll the IDM forward over the horizon. The waypoints start at the ego, not at its
+  //    projection onto the path: an ego beside the path or turned against it (after a braking
+  //    fallback, or stopped in a junction that its route turns in) joins it. Its offset from the
+  //    path, and the difference between its heading and the path's, fade out along a smoothstep
+  //    over the first kJoinMinM (longer for a larger offset or speed) of the path, so the join
+  //    leaves the ego along its heading and meets the path along the path. Without the join the
+  //    first waypoint would be up to a lane away, or sideways to a car that has stopped askew,
+  //    and no plan can meet either.
+  //    The heading part counts only for an ego turned against the path by more than
+  //    kAskewRad (fully from twice that): the few degrees by which a car's heading lags the
+  //    path's through a turn would push the waypoints out of the turn.
+  constexpr double kJoinMinM = 12.0, kJoinPerOffset = 4.0, kJoinHeadwayS = 2.0, kAskewRad = 0.2;
+  const Vec2 offset = ego.pose.position() - path_.point_at(s0);
+  const Vec2 tangent = path_.point_at(s0 + 0.5) - path_.point_at(s0 - 0.5);
+  Vec2 turn(0.0, 0.0);
+  if (tangent.norm() > 1e-9) {
+    const Vec2 t = tangent.normalized(), h = ego.pose.heading();
+    const double askew = std::abs(std::atan2(t.x() * h.y() - t.y() * h.x(), t.dot(h)));
+    turn = std::clamp(askew / kAskewRad - 1.0, 0.0, 1.0) * (h - t);
+  }
+  const double join_m = std::max({kJoinMinM, kJoinPerOffset * offset.norm(), kJoinHeadwayS * ego.speed});
+  auto joined = [&](double s) {
+    const double u = std::min(1.0, (s - s0) / join_m);
+    return Vec2(path_.point_at(s) + (1.0 - u * u * (3.0 - 2.0 * u)) * (offset + (s - s0) * turn));
+  };
   decision.waypoints_ego.reserve(kDecisionSteps);
   double s = s0, v = ego.speed, gap = lead_gap;
   const double dt = kDecisionDt;
   for (int k = 0; k < kDecisionSteps; ++k) {
-    const double v0 = params_.desired_speed_mps > 0.0 ? params_.desired_speed_mps
-                                                      : path_.speed_limit_ahead(s, params_.comfort_decel_mps2);
+    // The curves' speeds are a cap, not only the IDM's desired speed: the IDM's free-road term
+    // approaches a lower desired speed at well under comfort_decel_mps2, so it would enter a
+    // curve too fast. Below the cap's braking curve it drives as the IDM; above it, it brakes
+    // down the curve (at up to max_decel_mps2).
+    const double curve_cap = limit_ahead(path_, curve_limits_, s, params_.comfort_decel_mps2);
+    const double v0 = std::min(params_.desired_speed_mps > 0.0 ? params_.desired_speed_mps
+                                                               : path_.speed_limit_ahead(s, params_.comfort_decel_mps2),
+                               curve_cap);
     double accel = params_.max_accel_mps2 * (1.0 - std::pow(v / std::max(v0, 0.1), params_.exponent));
     if (std::isfinite(gap)) {
       const double dv = v - lead_speed;
@@ -125,12 +161,13 @@ Decision IdmPolicy::decide(const PolicyInput& input) {
       accel -= params_.max_accel_mps2 * std::pow(s_star / std::max(gap, 0.1), 2.0);
     }
     accel = std::clamp(accel, -params_.max_decel_mps2, params_.max_accel_mps2);
-    const double v_next = std::max(0.0, v + accel * dt);
+    const double v_next =
+        std::max(0.0, std::min(v + accel * dt, std::max(curve_cap, v - params_.max_decel_mps2 * dt)));
     const double ds = 0.5 * (v + v_next) * dt;
     s += ds;
     gap += lead_speed * dt - ds;
     v = v_next;
-    decision.waypoints_ego.push_back(body_from_world(ego.pose, path_.point_at(s)));
+    decision.waypoints_ego.push_back(body_from_world(ego.pose, joined(s)));
   }
   decision.valid = true;
   return decision;

@@ -28,6 +28,11 @@ struct IdmParams {
   double lookahead_m = 120.0;      // leaders farther along the path are ignored
   double path_half_width_m = 1.6;  // an actor's footprint this close to the centreline blocks it
   double crossing_horizon_s = 3.0; // s of constant-velocity prediction for crossing actors
+  // m/s^2, the lateral acceleration in curves: a curve of radius R is taken at sqrt(a R) at most
+  // (slowing before it at comfort_decel_mps2), whatever the lane's limit or desired_speed_mps.
+  // A junction's lane limit leaves the turn to the driver (SUMO's grids turn right on radii of
+  // about 4 m, where a 7.5 m/s limit means 13 m/s^2).
+  double max_lat_accel_mps2 = 4.0;
 
   void validate() const;  // throws bevsim::Error naming the field
 };
@@ -42,6 +47,7 @@ class IdmPolicy final : public Policy {
  private:
   IdmParams params_;
   RoutePath path_;
+  std::vector<double> curve_limits_;  // m/s per point of path_ (curve_speed_limits)
   bool have_path_ = false;
   double last_s_ = 0.0;  // m, the ego's arc position at the previous decision
 };

@@ -115,14 +115,16 @@ void fill_matrix(const MinJerkProblem& problem, bool lateral_departure, LU& lu,
       lu(r + 5, cn) = 1.0;
     }
   }
-  // 3. Tail: p(end), p'(end), then p''(end) = a_final or the natural p'''(end) = 0.
+  // 3. Tail: p(end), p'(end) = v_final or (free) the natural p''''(end) = 0, then
+  //    p''(end) = a_final or the natural p'''(end) = 0.
   {
     const int r = n - 3;
     const int ci = n - 6;
     const double Tl = T[M - 1];
     for (int j = 0; j < 6; ++j) lu(r, ci + j) = 1.0;
-    for (int j = 1; j < 6; ++j) lu(r + 1, ci + j) = kFalling[1][j];
-    scale(r + 1, Tl);
+    const int v_row = problem.free_v_final ? 4 : 1;
+    for (int j = v_row; j < 6; ++j) lu(r + 1, ci + j) = kFalling[v_row][j];
+    scale(r + 1, problem.free_v_final ? Tl * Tl * Tl * Tl : Tl);
     const int m = problem.a_final ? 2 : 3;
     for (int j = m; j < 6; ++j) lu(r + 2, ci + j) = kFalling[m][j];
     scale(r + 2, m == 2 ? Tl * Tl : Tl * Tl * Tl);
@@ -167,7 +169,7 @@ void fill_rhs(const MinJerkProblem& problem, bool lateral_departure, const Eigen
   }
   const double Tl = T[M - 1];
   set(n - 3, along(problem.waypoints[M - 1]));
-  set(n - 2, along(problem.v_final) * Tl);
+  if (!problem.free_v_final) set(n - 2, along(problem.v_final) * Tl);
   if (problem.a_final) set(n - 1, along(*problem.a_final) * (Tl * Tl));
 }
 
@@ -184,7 +186,7 @@ std::string validate(const MinJerkProblem& problem) {
   if (!finite(problem.p0)) return "p0: not finite";
   if (!finite(problem.v0)) return "v0: not finite";
   if (problem.a0 && !finite(*problem.a0)) return "a0: not finite";
-  if (!finite(problem.v_final)) return "v_final: not finite";
+  if (!problem.free_v_final && !finite(problem.v_final)) return "v_final: not finite";
   if (problem.a_final && !finite(*problem.a_final)) return "a_final: not finite";
   if (!std::isfinite(problem.soft_weight) || problem.soft_weight < 0.0)
     return "soft_weight: must be finite and >= 0";
@@ -213,6 +215,7 @@ bool MinJerkSolver::same_matrix(const MinJerkProblem& problem) const {
          problem.soft_weight == problem_.soft_weight &&
          problem.a0.has_value() == problem_.a0.has_value() &&
          problem.a_final.has_value() == problem_.a_final.has_value() &&
+         problem.free_v_final == problem_.free_v_final &&
          problem.depart_heading.has_value() == problem_.depart_heading.has_value();
 }
 
@@ -338,7 +341,7 @@ MinJerkGradient MinJerkSolver::propagate(const std::vector<Coeffs>& grad_coeffs,
   grad.p0 = lambda(0);
   grad.v0 = lambda(1);
   if (problem_.a0) grad.a0 = lambda(2);
-  grad.v_final = lambda(n - 2);
+  if (!problem_.free_v_final) grad.v_final = lambda(n - 2);
   if (problem_.a_final) grad.a_final = lambda(n - 1);
   grad.waypoints.resize(M);
   for (int i = 0; i + 1 < M; ++i) {
@@ -356,9 +359,11 @@ MinJerkGradient MinJerkSolver::propagate(const std::vector<Coeffs>& grad_coeffs,
     double g = grad_durations[i];
     const bool last = i + 1 == M;
     const int r = last ? n - 3 : 6 * i + 3;
-    const int orders = last ? 2 : 5;  // rows r .. r+orders-1 hold derivatives 0 .. orders-1
+    const int orders = last ? 1 : 5;  // rows r .. r+orders-1 hold derivatives 0 .. orders-1
     for (int m = 0; m < orders; ++m) g -= lambda(r + m).dot(piece.derivative(m + 1, T[i]));
     if (last) {
+      const int v_order = problem_.free_v_final ? 4 : 1;
+      g -= lambda(n - 2).dot(piece.derivative(v_order + 1, T[i]));
       const int m = problem_.a_final ? 2 : 3;
       g -= lambda(n - 1).dot(piece.derivative(m + 1, T[i]));
     }

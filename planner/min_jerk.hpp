@@ -4,7 +4,8 @@
 // Problem (each of x and y, independently): M quintic pieces of durations T_0..T_{M-1};
 // minimise J = sum_i int_0^{T_i} |p_i'''(s)|^2 ds subject to
 //   - p(0) = p0, p'(0) = v0, and p''(0) = a0 when a0 is given;
-//   - p(end) = waypoints[M-1], p'(end) = v_final, and p''(end) = a_final when given;
+//   - p(end) = waypoints[M-1], p'(end) = v_final (unless free_v_final), and p''(end) = a_final
+//     when given;
 //   - piece i ends at waypoints[i] and piece i+1 starts there (hard mode), or, with
 //     soft_weight w > 0, the interior knots are free and J + w sum_i |p(t_i) - waypoints[i]|^2
 //     is minimised instead (the final waypoint stays hard);
@@ -49,7 +50,10 @@ struct MinJerkProblem {
   std::optional<Eigen::Vector2d> a0;             // m/s^2 at t = 0; free when empty
   std::vector<Eigen::Vector2d> waypoints;  // m, M >= 1; [i] is the position at the end of piece i
   std::vector<double> durations;           // s, M values, each finite and > 0
-  Eigen::Vector2d v_final = Eigen::Vector2d::Zero();  // m/s at the end
+  Eigen::Vector2d v_final = Eigen::Vector2d::Zero();  // m/s at the end (unless free_v_final)
+  // When true, v_final is ignored and the end velocity is free: the natural condition
+  // p''''(end) = 0 replaces p'(end) = v_final (the end position stays hard).
+  bool free_v_final = false;
   std::optional<Eigen::Vector2d> a_final;             // m/s^2 at the end; free when empty
   double soft_weight = 0.0;  // 1/s^5; 0: interior waypoints hard; > 0: their penalty weight
   // rad (counter-clockwise from +x): when set, a departure along this heading (see the top of

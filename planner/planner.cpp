@@ -23,11 +23,46 @@ std::string indexed(const char* field, size_t i, const char* why) {
   return out.str();
 }
 
-// The derivative at t2 of the quadratic through (t2 - h1 - h2, p0), (t2 - h1, p1), (t2, p2).
-Eigen::Vector2d quadratic_end_velocity(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
-                                       const Eigen::Vector2d& p2, double h2, double h1) {
-  return p2 * ((2.0 * h1 + h2) / (h1 * (h1 + h2))) - p1 * ((h1 + h2) / (h1 * h2)) +
-         p0 * (h1 / (h2 * (h1 + h2)));
+// How many of the last nodes the end velocity is fitted to (end_velocity).
+constexpr int kEndFitNodes = 6;
+
+// The velocity at the last of `n` >= 2 nodes, where node(i) is the position of node i and
+// gap(i) the time from node i to node i + 1: the derivative at the end of the least-squares
+// quadratic through the last min(n, kEndFitNodes) nodes, or the last difference for n = 2.
+// Exact for motion at constant acceleration, and through 3 nodes it is the interpolating
+// quadratic. More than 3 nodes keep one corner of a lane polyline (where SUMO's positions turn
+// by up to 22 degrees in a step) from setting the end direction, which the solution must meet
+// exactly.
+template <class Node, class Gap>
+Eigen::Vector2d end_velocity(int n, const Node& node, const Gap& gap) {
+  if (n == 2) return (node(1) - node(0)) / gap(0);
+  const int first = std::max(0, n - kEndFitNodes);
+  const double span = [&] {
+    double t = 0.0;
+    for (int i = first; i + 1 < n; ++i) t += gap(i);
+    return t;
+  }();
+  // Times in units of the span, ending at 0: the normal equations stay well conditioned.
+  double S[5] = {0, 0, 0, 0, 0};
+  Eigen::Vector2d Y[3] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  double t = 0.0;
+  for (int i = n - 1; i >= first; --i) {
+    const Eigen::Vector2d y = node(i);
+    double power = 1.0;
+    for (int k = 0; k < 5; ++k) {
+      if (k < 3) Y[k] += power * y;
+      S[k] += power;
+      power *= t;
+    }
+    if (i > first) t -= gap(i - 1) / span;
+  }
+  // Cramer's rule for c1 of c0 + c1 t + c2 t^2 in [[S0 S1 S2] [S1 S2 S3] [S2 S3 S4]] c = Y.
+  const double det = S[0] * (S[2] * S[4] - S[3] * S[3]) - S[1] * (S[1] * S[4] - S[3] * S[2]) +
+                     S[2] * (S[1] * S[3] - S[2] * S[2]);
+  const Eigen::Vector2d c1 = (-Y[0] * (S[1] * S[4] - S[2] * S[3]) + Y[1] * (S[0] * S[4] - S[2] * S[2]) -
+                              Y[2] * (S[0] * S[3] - S[1] * S[2])) /
+                             det;
+  return c1 / span;
 }
 
 }  // namespace
@@ -107,11 +142,8 @@ Eigen::Vector2d estimate_final_velocity(const std::vector<Eigen::Vector2d>& posi
                                         const std::vector<double>& durations) {
   const size_t n = positions.size();
   if (n < 2 || durations.size() + 1 < n) return Eigen::Vector2d::Zero();
-  const Eigen::Vector2d& p2 = positions[n - 1];
-  const Eigen::Vector2d& p1 = positions[n - 2];
-  const double h1 = durations[n - 2];  // p1 -> p2
-  if (n == 2) return (p2 - p1) / h1;
-  return quadratic_end_velocity(positions[n - 3], p1, p2, durations[n - 3], h1);
+  return end_velocity(
+      static_cast<int>(n), [&](int i) { return positions[i]; }, [&](int i) { return durations[i]; });
 }
 
 void make_problem(const PlanRequest& request, double time_scale, MinJerkProblem* problem) {
@@ -121,6 +153,7 @@ void make_problem(const PlanRequest& request, double time_scale, MinJerkProblem*
   problem->a0 = request.a0;
   problem->a_final = request.a_final;
   problem->soft_weight = 0.0;
+  problem->free_v_final = false;
   problem->depart_heading.reset();
   problem->waypoints = request.waypoints;  // copy-assignment reuses the capacity
   if (request.durations.empty()) {
@@ -133,15 +166,12 @@ void make_problem(const PlanRequest& request, double time_scale, MinJerkProblem*
     problem->v_final = *request.v_final;
     return;
   }
-  // The initial position is the node before the first waypoint.
+  // The nodes are p0 and the waypoints; gap(i) is the duration from node i to node i + 1.
   const std::vector<double>& T = problem->durations;
   const std::vector<Eigen::Vector2d>& w = request.waypoints;
-  if (m == 1) {
-    problem->v_final = (w[0] - request.p0) / T[0];
-  } else {
-    const Eigen::Vector2d& before = m == 2 ? request.p0 : w[m - 3];
-    problem->v_final = quadratic_end_velocity(before, w[m - 2], w[m - 1], T[m - 2], T[m - 1]);
-  }
+  problem->v_final = end_velocity(
+      static_cast<int>(m) + 1, [&](int i) { return i == 0 ? request.p0 : w[i - 1]; },
+      [&](int i) { return T[i]; });
 }
 
 MinJerkProblem make_problem(const PlanRequest& request, double time_scale) {
@@ -322,14 +352,22 @@ PlanResult Planner::plan(const PlanRequest& request) {
     result.status = PlanStatus::ok;
     return result;
   }
-  // (2) Soft waypoints, largest weight (smallest deviation) first.
-  for (double weight : fallback.soft_weights) {
-    if (attempt(weight, false)) {
-      result.status =
-          result.max_deviation <= fallback.waypoint_tolerance ? PlanStatus::ok : PlanStatus::soft;
-      return result;
+  // (2) Soft waypoints, largest weight (smallest deviation) first; then, when the end velocity
+  // was only estimated and the plan does not end at rest, the same with the end velocity free.
+  const bool may_free_end = !request.v_final && !stops;
+  for (bool free_end : {false, true}) {
+    if (free_end && !may_free_end) break;
+    problem_.free_v_final = free_end;
+    for (double weight : fallback.soft_weights) {
+      if (attempt(weight, false)) {
+        result.status =
+            result.max_deviation <= fallback.waypoint_tolerance ? PlanStatus::ok : PlanStatus::soft;
+        result.free_end = free_end;
+        return result;
+      }
     }
   }
+  problem_.free_v_final = false;
   // (3) Stretched durations.
   for (double f : fallback.stretch_factors) {
     prepare(f);
@@ -341,10 +379,16 @@ PlanResult Planner::plan(const PlanRequest& request) {
     }
   }
 
-  // (4) Nothing met the limits: stop straight ahead at decel over at least the horizon.
+  // (4) Nothing met the limits: stop straight ahead over at least the horizon, at decel, or
+  // harder (up to emergency_decel) when the waypoints come to rest sooner: a policy that brakes
+  // for an obstacle is not overruled by a longer stop.
   result.status = PlanStatus::infeasible;
-  result.trajectory =
-      braking_trajectory(request.p0, request.v0, limits.decel, horizon, theta0, limits.wheelbase);
+  double decel = limits.decel;
+  if (stops && speed0 >= kStandstillSpeed) {
+    const double to_rest = (request.v0 / speed0).dot(w[M - 1] - request.p0);
+    decel = std::clamp(speed0 * speed0 / (2.0 * std::max(to_rest, 1e-3)), limits.decel, limits.emergency_decel);
+  }
+  result.trajectory = braking_trajectory(request.p0, request.v0, decel, horizon, theta0, limits.wheelbase);
   result.cost = result.trajectory.jerk_cost();
   result.soft_weight = 0.0;
   result.time_scale = 1.0;

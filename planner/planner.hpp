@@ -9,10 +9,18 @@
 //               velocity hard) meets them and passes within fallback.waypoint_tolerance of every
 //               waypoint: it is the request, up to what a tracking controller absorbs;
 //   soft        (2) the first soft solution that meets the limits passes farther than that;
+//               when none meets them and the end velocity was estimated (v_final empty, and no
+//               stop), the soft weights are tried again with the end velocity free: a horizon
+//               that ends inside a turn tighter than the car steers (SUMO's grids turn right on
+//               radii of about 4 m, and the default passenger's tightest is 4.4 m) fixes an end
+//               pose that no feasible path reaches, while the path that ends a little wider is
+//               one a car drives (the ego replans long before it gets there);
 //   stretched   (3) all durations scaled by a factor > 1 (smallest first), hard waypoints, then
 //               soft ones at that factor; the trajectory then lasts longer than requested;
 //   infeasible  (4) nothing met the limits: a straight stop along the initial velocity at
-//               limits.decel, then standing still (waypoints ignored);
+//               limits.decel, then standing still (waypoints ignored); when the waypoints come
+//               to rest (a stop, below) sooner than that stop would, it brakes harder, up to
+//               limits.emergency_decel, to stop where they do;
 //   invalid_input  the request failed validate(); `error` says why and nothing else is valid.
 // Why an `ok` may smooth: the waypoints of SUMO's own drivers are positions of a model that
 // moves in straight 0.1 s steps (Euler) along lane polylines, so their velocity jumps at every
@@ -77,8 +85,9 @@ struct PlanRequest {
   std::vector<Eigen::Vector2d> waypoints;  // m, >= 1; [i] is the position at the end of piece i
   std::vector<double> durations;  // s, one per waypoint (> 0); empty: every piece lasts dt_s
   double dt_s = 0.1;              // s, the piece duration when `durations` is empty
-  // m/s, the velocity at the last waypoint; when empty it is estimated from the last three
-  // positions (exact for motion with constant acceleration).
+  // m/s, the velocity at the last waypoint; when empty it is estimated from the last six
+  // positions (p0 counts) by estimate_final_velocity (exact for motion with constant
+  // acceleration).
   std::optional<Eigen::Vector2d> v_final;
   std::optional<Eigen::Vector2d> a_final;  // m/s^2 at the last waypoint; free when empty
   Limits limits;
@@ -97,6 +106,7 @@ struct PlanResult {
   double cost = 0.0;         // m^2/s^5, the jerk cost J of `trajectory` (no soft penalty)
   double soft_weight = 0.0;  // 1/s^5, the weight of the solution; 0 when waypoints were hard
   double time_scale = 1.0;   // the stretch factor applied to the durations
+  bool free_end = false;     // the end velocity was left free (rung 2, see above)
   // m, the largest distance from the trajectory at the end of piece i (at the stretched time
   // when stretched) to waypoints[i]: ~0 for hard waypoints, <= fallback.waypoint_tolerance for
   // any `ok`; infinite when infeasible (the waypoints are ignored).
@@ -134,8 +144,11 @@ MinJerkProblem make_problem(const PlanRequest& request, double time_scale = 1.0)
 void make_problem(const PlanRequest& request, double time_scale, MinJerkProblem* problem);
 
 // Velocity at the last of `positions` (m) whose time gaps are `durations` (s,
-// durations[i] = time from positions[i] to positions[i+1]): the derivative of the quadratic
-// through the last three points, or the last difference when there are only two.
+// durations[i] = time from positions[i] to positions[i+1]): the derivative at the end of the
+// least-squares quadratic through the last six points (through three it interpolates them), or
+// the last difference when there are only two. Exact for motion with constant acceleration; the
+// six points keep one corner of a lane polyline, where SUMO's step turns by up to 22 degrees,
+// from setting the direction that the solution must end in.
 Eigen::Vector2d estimate_final_velocity(const std::vector<Eigen::Vector2d>& positions,
                                         const std::vector<double>& durations);
 

@@ -59,7 +59,6 @@ bevsim_test(sim/score/metrics_test LIBS bevsim_sim_score)
 bevsim_test(sim/score/behaviour_test LIBS bevsim_sim_score bevsim_test_scenes)
 bevsim_test(sim/log/log_test LIBS bevsim_sim_log SQLite::SQLite3)
 bevsim_test(sim/log/summary_test LIBS bevsim_sim_log)
-bevsim_test(sim/loop/runner_test LIBS bevsim_sim_loop bevsim_agent_plain)
 
 bevsim_test(agent/dataset_test LIBS bevsim_agent_plain)
 bevsim_test(agent/gpt_config_test LIBS bevsim_agent_plain)
@@ -89,6 +88,9 @@ set(family_set ${CMAKE_BINARY_DIR}/test-tmp/family-set)
 add_test(NAME tools.family_set COMMAND bash ${PROJECT_SOURCE_DIR}/tools/make-scenarios.sh family ${family_set} 13 4)
 set_tests_properties(tools.family_set PROPERTIES FIXTURES_SETUP family_set ENVIRONMENT SUMO_HOME=/usr/share/sumo)
 bevsim_test(tools/lane_change_cli_test LIBS bevsim_tools FIXTURE family_set)
+# The runner's tests drive one of the family's networks too (turns at junctions).
+bevsim_test(sim/loop/runner_test LIBS bevsim_sim_loop bevsim_agent_plain FIXTURE family_set)
+target_compile_definitions(test_sim_loop_runner_test PRIVATE BEVSIM_FAMILY_SET="${family_set}")
 target_compile_definitions(test_tools_lane_change_cli_test PRIVATE BEVSIM_FAMILY_SET="${family_set}")
 
 # The component rules of docs/DESIGN.md: the tree passes them, and a planted violation fails.

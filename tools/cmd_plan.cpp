@@ -4,7 +4,9 @@
 // Input:  {"initial": {"x", "y", "vx", "vy", optional "ax", "ay", "theta"},
 //          "waypoints": [[x, y], ...], "dt": 0.1, optional "final": {"vx", "vy"},
 //          optional "limits": {any of "v_max", "accel", "decel", "emergency_decel",
-//                              "lat_accel", "steer_max", "wheelbase", "creep_speed"}}
+//                              "lat_accel", "steer_max", "wheelbase", "creep_speed"},
+//          optional "fallback": {"waypoint_tolerance": m, how far an `ok` may pass from the
+//                                waypoints (planner::FallbackOptions)}}
 //   waypoint i is the position at t = (i + 1) dt; the initial position is at t = 0. A limit
 //   that is not given keeps planner::Limits' default (SUMO's default passenger vType); an
 //   unknown one is an error.
@@ -65,8 +67,8 @@ class RequestReader {
     if (!doc.is_object()) throw Error(path_ + ": the top level must be a JSON object");
     for (const auto& item : doc.items())
       if (item.key() != "initial" && item.key() != "waypoints" && item.key() != "dt" && item.key() != "final" &&
-          item.key() != "limits")
-        fail(item.key(), "unknown; known: initial, waypoints, dt, final, limits");
+          item.key() != "limits" && item.key() != "fallback")
+        fail(item.key(), "unknown; known: initial, waypoints, dt, final, limits, fallback");
 
     planner::PlanRequest request;
     const json& initial = object(doc, "initial", "initial");
@@ -127,6 +129,15 @@ class RequestReader {
           fail(field, "unknown; known: " + names);
         }
         request.limits.*(known->second) = finite(item.value(), field);
+      }
+    }
+
+    if (doc.contains("fallback")) {
+      const json& fallback = object(doc, "fallback", "fallback");
+      for (const auto& item : fallback.items()) {
+        const std::string field = "fallback." + item.key();
+        if (item.key() != "waypoint_tolerance") fail(field, "unknown; known: waypoint_tolerance");
+        request.fallback.waypoint_tolerance = finite(item.value(), field);
       }
     }
 

@@ -170,6 +170,7 @@ class ClosedLoopPass {
       return;
     }
     Frame frame = world_.frame();
+    if (k > 0) report_driven_motion(k, frame.ego);
     history_.push_back(frame);
     while (history_.size() > options_.history_frames) history_.pop_front();
     record(frame);
@@ -295,8 +296,23 @@ class ClosedLoopPass {
     }
     if (trajectory_.empty()) plan_braking(k - 1);
     const double elapsed = static_cast<double>(k - plan_start_tick_) * scenario_.step_length_s;
-    const planner::FlatState s = trajectory_.evaluate(elapsed);
-    world_.place_ego({s.x, s.y, s.theta});
+    placed_ = trajectory_.evaluate(elapsed);
+    world_.place_ego({placed_.x, placed_.y, placed_.theta});
+  }
+
+  // The ego's speed and acceleration in the frame of tick k are those it was driven with (the
+  // trajectory's, or the reference's when it replays it), not SUMO's: SUMO reports a placed
+  // vehicle's speed from its own lane positions, which on a junction's lanes lags the motion by
+  // up to 3 m/s for several ticks (measured on generated grids), and a policy that starts its
+  // plan from that speed asks for a jump that no car makes.
+  void report_driven_motion(long k, Actor& ego) const {
+    if (!policy_.replays_reference()) {
+      ego.speed = placed_.v;
+      ego.accel = placed_.a;
+    } else if (k < static_cast<long>(reference_.frames.size())) {
+      ego.speed = reference_.frames[static_cast<std::size_t>(k)].ego.speed;
+      ego.accel = reference_.frames[static_cast<std::size_t>(k)].ego.accel;
+    }
   }
 
   // Scores the frame of tick k against the reference pass.
@@ -362,6 +378,7 @@ class ClosedLoopPass {
   planner::Planner planner_;
   planner::PlanRequest request_;  // reused by every decision: its limits and fallbacks are set once
   planner::Trajectory trajectory_;
+  planner::FlatState placed_;  // the state the ego was last placed at (apply_ego_control)
   PlannerRecord planner_record_;
   long brake_run_ = 0;  // consecutive decisions so far that ended in braking
   std::vector<TickRecord> records_;

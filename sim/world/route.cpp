@@ -41,8 +41,17 @@ double RoutePath::speed_limit_at(double s) const {
 }
 
 double RoutePath::speed_limit_ahead(double s, double decel) const {
-  double v = speed_limit_at(s);
-  for (auto it = std::upper_bound(arc.begin(), arc.end(), s); it != arc.end(); ++it) {
+  if (limits.empty()) return speed_limit_at(s);
+  return limit_ahead(*this, limits, s, decel);
+}
+
+double limit_ahead(const RoutePath& path, const std::vector<double>& limits, double s, double decel) {
+  const std::vector<double>& arc = path.arc;
+  if (limits.empty() || arc.empty()) return std::numeric_limits<double>::infinity();
+  const auto next = std::upper_bound(arc.begin(), arc.end(), s);
+  double v = limits[std::min(limits.size() - 1,
+                             static_cast<std::size_t>(std::max<long>(0, next - arc.begin() - 1)))];
+  for (auto it = next; it != arc.end(); ++it) {
     const std::size_t i = static_cast<std::size_t>(it - arc.begin());
     if (i >= limits.size()) break;
     const double reach = 2.0 * decel * (*it - s);
@@ -50,6 +59,21 @@ double RoutePath::speed_limit_ahead(double s, double decel) const {
     v = std::min(v, std::sqrt(limits[i] * limits[i] + reach));
   }
   return v;
+}
+
+std::vector<double> curve_speed_limits(const RoutePath& path, double lat_accel, double window_m) {
+  const std::size_t n = path.points.size();
+  std::vector<double> out(n, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < n; ++i) {
+    const double from = std::max(0.0, path.arc[i] - window_m), to = std::min(path.length(), path.arc[i] + window_m);
+    const Vec2 before = path.points[i] - path.point_at(from), after = path.point_at(to) - path.points[i];
+    if (before.norm() < 1e-6 || after.norm() < 1e-6) continue;  // an end of the path
+    const double turn = std::abs(std::atan2(before.x() * after.y() - before.y() * after.x(), before.dot(after)));
+    // The chords' directions are those of their midpoints, (to - from) / 2 apart along the path.
+    const double kappa = turn / (0.5 * (to - from));
+    if (kappa > 1e-9) out[i] = std::sqrt(lat_accel / kappa);
+  }
+  return out;
 }
 
 std::pair<double, double> RoutePath::project(const Vec2& p, double s_min, double s_max) const {

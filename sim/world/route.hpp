@@ -31,6 +31,17 @@ struct RoutePath {
   std::pair<double, double> project(const Vec2& p, double s_min = -1e300, double s_max = 1e300) const;
 };
 
+// m/s, the highest speed at arc length s of `path` from which every limit of `limits` (one per
+// point of the path, the limit of the segment that starts there) ahead can still be met braking
+// at `decel` (m/s^2, > 0), as RoutePath::speed_limit_ahead computes it for the lanes' limits.
+double limit_ahead(const RoutePath& path, const std::vector<double>& limits, double s, double decel);
+
+// m/s per point of `path`: the speed at which its curvature there takes `lat_accel` (m/s^2,
+// > 0), sqrt(lat_accel / kappa), with kappa the turn between the chords over the `window_m`
+// before and after the point, divided by the arc between the chords' midpoints (so one polyline
+// corner counts as the bend it stands for); +infinity on straight parts.
+std::vector<double> curve_speed_limits(const RoutePath& path, double lat_accel, double window_m = 3.0);
+
 // Builds the centreline path of `route` (edge ids) starting from the lane closest to `start`.
 // Lanes that the next edge cannot be reached from are left towards one that can.
 RoutePath build_route_path(const RoadMap& map, const std::vector<std::string>& route, const Pose& start);

@@ -108,7 +108,8 @@ void expect_well_formed(const Decision& d) {
 }
 
 // Drives the ego along its own decisions for `ticks` ticks: each tick it moves to the first
-// waypoint, and its speed follows the IDM's trapezoidal step (ds = (v + v') / 2 · dt).
+// waypoint and faces the way it moved, and its speed follows the IDM's trapezoidal step
+// (ds = (v + v') / 2 · dt).
 // Returns the ego's final state.
 Actor closed_loop(Scene& scene, int ticks, IdmParams params = {},
                   const std::function<void(const Actor&)>& each = {}) {
@@ -122,6 +123,7 @@ Actor closed_loop(Scene& scene, int ticks, IdmParams params = {},
     Actor& ego = scene.now().ego;
     const double ds = d.waypoints_ego[0].norm();
     const Vec2 p = world_from_body(ego.pose, d.waypoints_ego[0]);
+    if (ds > 1e-6) ego.pose.yaw = std::atan2(p.y() - ego.pose.y, p.x() - ego.pose.x);  // it faces where it went
     ego.pose.x = p.x();
     ego.pose.y = p.y();
     ego.speed = std::max(0.0, 2.0 * ds / kDecisionDt - ego.speed);
@@ -179,6 +181,90 @@ TEST(IdmPolicy, DesiredSpeedOverridesTheLaneLimit) {
   const Decision d = decide_once(scene, params);
   expect_well_formed(d);
   EXPECT_LT(implied_speeds(d).back(), 7.0);  // heading for 5 m/s; at the lane's 10 it would hold 8
+}
+
+// ---- curves, joins and the end of the route ----
+
+// One lane, T_0: north from (100, 0) to (100, 100), a right turn of radius 10 m (centre
+// (110, 100)) drawn with 16 points, then east to (300, 110). Limit 20 m/s.
+RoadMap curved_road() {
+  RoadMap map;
+  Lane lane;
+  lane.id = "T_0";
+  lane.edge_id = "T";
+  lane.max_speed = 20.0;
+  lane.centreline = {{kRoadX, 0.0}};
+  for (int k = 0; k <= 16; ++k) {
+    const double angle = M_PI - k * (M_PI / 2) / 16;
+    lane.centreline.push_back({110.0 + 10.0 * std::cos(angle), 100.0 + 10.0 * std::sin(angle)});
+  }
+  lane.centreline.push_back({300.0, 110.0});
+  map.lanes.push_back(lane);
+  map.finalize();
+  return map;
+}
+
+TEST(IdmPolicy, TakesACurveAtItsLateralAccelerationAndNoFaster) {
+  // The lane's limit is 20 m/s, but a 10 m radius at max_lat_accel_mps2 = 4 is sqrt(40) = 6.3
+  // m/s: the ego slows before the turn and takes it at that speed at most. Without the curve
+  // cap (a lateral acceleration of 100), it enters the turn at speed.
+  for (double lat_accel : {4.0, 100.0}) {
+    Scene scene(ego_at(40.0, 13.0));
+    scene.map = curved_road();
+    scene.route = {"T"};
+    IdmParams params;
+    params.max_lat_accel_mps2 = lat_accel;
+    double in_turn = 0.0;
+    closed_loop(scene, 150, params, [&](const Actor& ego) {
+      // The middle of the turn: the curvature is measured over 3 m each way, so it ramps up
+      // over the turn's first metres.
+      if (ego.pose.y > 102.0 && ego.pose.x > 102.0 && ego.pose.x < 108.0) in_turn = std::max(in_turn, ego.speed);
+    });
+    ASSERT_GT(in_turn, 0.0) << "the ego never reached the turn";
+    if (lat_accel == 4.0)
+      EXPECT_LE(in_turn, std::sqrt(4.0 * 10.0) + 0.3);
+    else
+      EXPECT_GT(in_turn, 10.0);
+  }
+}
+
+TEST(IdmPolicy, AnEgoBesideItsPathJoinsItFromWhereItIs) {
+  // 1.5 m beside the lane (to its right, so the lane is on the ego's left): the first waypoint
+  // is next to the ego, not on the lane, and the waypoints move over to the lane smoothly.
+  Actor ego = ego_at(20.0, 8.0);
+  ego.pose.x = kRoadX + 1.5;
+  Scene scene(ego);
+  const Decision d = decide_once(scene);
+  ASSERT_TRUE(d.valid) << d.error;
+  EXPECT_LT(std::abs(d.waypoints_ego.front().y()), 0.05);
+  EXPECT_NEAR(d.waypoints_ego.back().y(), 1.5, 1e-6);
+  for (std::size_t k = 1; k < d.waypoints_ego.size(); ++k)
+    EXPECT_GE(d.waypoints_ego[k].y(), d.waypoints_ego[k - 1].y() - 1e-12) << "waypoint " << k;
+}
+
+TEST(IdmPolicy, AnEgoStoppedAskewLeavesAlongItsHeading) {
+  // Stopped on the lane but turned 1 rad to the left of it (after a braking fallback in a turn):
+  // the waypoints leave along the ego's heading, which is the only way a car can start, and end
+  // on the lane. Without the heading part of the join they would start along the lane, 1 rad
+  // sideways to the car.
+  Actor ego = ego_at(20.0, 0.0);
+  ego.pose.yaw = M_PI / 2 + 1.0;
+  Scene scene(ego);
+  const Decision d = decide_once(scene);
+  ASSERT_TRUE(d.valid) << d.error;
+  const Vec2 first = d.waypoints_ego.front();
+  EXPECT_LT(std::abs(std::atan2(first.y(), first.x())), 0.05);
+  EXPECT_NEAR(world_from_body(ego.pose, d.waypoints_ego.back()).x(), kRoadX, 0.05);  // about on the lane
+}
+
+TEST(IdmPolicy, StopsAtTheEndOfItsRoute) {
+  // B_0 ends at y = 500, and so does the route: the ego stops with its front there instead of
+  // driving on past the last lane.
+  Scene scene(ego_at(430.0, kLimit));
+  const Actor end = closed_loop(scene, 300);
+  EXPECT_LT(end.speed, 0.05);
+  EXPECT_LE(front_y(end), 500.0 + 0.05);
+  EXPECT_GT(front_y(end), 500.0 - 1.0);
 }
 
 // ---- leaders ----
@@ -404,6 +490,7 @@ TEST(IdmParams, ValidateRejectsBadFieldsNamingThem) {
       {"lookahead_m", &IdmParams::lookahead_m},
       {"path_half_width_m", &IdmParams::path_half_width_m},
       {"crossing_horizon_s", &IdmParams::crossing_horizon_s},
+      {"max_lat_accel_mps2", &IdmParams::max_lat_accel_mps2},
   };
   const double nan = std::numeric_limits<double>::quiet_NaN(),
                inf = std::numeric_limits<double>::infinity();

@@ -81,7 +81,7 @@ std::vector<Coeffs> dense_kkt_solve_plain(const MinJerkProblem& problem, bool la
     }
   }
   add([&](auto& r) { derivative(r, M - 1, 0, 1, 1); }, problem.waypoints[M - 1]);
-  add([&](auto& r) { derivative(r, M - 1, 1, 1, 1); }, problem.v_final);
+  if (!problem.free_v_final) add([&](auto& r) { derivative(r, M - 1, 1, 1, 1); }, problem.v_final);
   if (problem.a_final) add([&](auto& r) { derivative(r, M - 1, 2, 1, 1); }, *problem.a_final);
   const int c = static_cast<int>(rows.size());
 

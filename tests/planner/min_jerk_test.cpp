@@ -172,6 +172,33 @@ TEST(MinJerk, MatchesDenseKktReference) {
   expect_same_trajectory(p, banded, testing::dense_kkt_solve<long double>(p), 1e-8, -1);
 }
 
+TEST(MinJerk, FreeEndVelocityMatchesDenseKktReference) {
+  // The natural condition p''''(end) = 0 of a free end velocity is derived by hand; the dense
+  // KKT system only leaves the constraint out.
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 16; ++trial) {
+    const int M = trial < 4 ? 1 + trial : 5 + static_cast<int>(rng() % 40);
+    MinJerkProblem p = random_problem(rng, M, /*soft=*/trial % 2 == 1);
+    p.free_v_final = true;
+    MinJerkSolver solver;
+    ASSERT_TRUE(solver.solve(p)) << trial;
+    expect_same_trajectory(p, solver.all_coeffs(), testing::dense_kkt_solve<long double>(p), 1e-8, trial);
+  }
+  // Along a line at constant speed the free end needs no jerk; a zero end velocity does.
+  MinJerkProblem line;
+  line.v0 = Vector2d(2.0, 1.0);
+  for (int i = 1; i <= 5; ++i) line.waypoints.push_back(line.v0 * (0.2 * i));
+  line.durations.assign(5, 0.2);
+  line.free_v_final = true;
+  MinJerkSolver solver;
+  ASSERT_TRUE(solver.solve(line));
+  EXPECT_LT(solver.jerk_cost(), 1e-18);
+  EXPECT_LT((solver.trajectory(0.0, 3.0).derivative(1, 1.0) - line.v0).norm(), 1e-9);
+  line.free_v_final = false;  // v_final = 0
+  ASSERT_TRUE(solver.solve(line));
+  EXPECT_GT(solver.jerk_cost(), 1.0);
+}
+
 // A departure: the problem of random_problem() started from (nearly) rest along a random heading.
 MinJerkProblem random_departure(std::mt19937& rng, int M, bool soft) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -299,7 +326,7 @@ void expect_gradient_matches(MinJerkProblem p, int trial) {
   for (int d = 0; d < 2; ++d) {
     near(grad.p0(d), central_difference(objective, &p.p0(d)), "p0", d);
     near(grad.v0(d), central_difference(objective, &p.v0(d)), "v0", d);
-    near(grad.v_final(d), central_difference(objective, &p.v_final(d)), "v_final", d);
+    if (!p.free_v_final) near(grad.v_final(d), central_difference(objective, &p.v_final(d)), "v_final", d);
     if (p.a0) near(grad.a0(d), central_difference(objective, &(*p.a0)(d)), "a0", d);
     if (p.a_final)
       near(grad.a_final(d), central_difference(objective, &(*p.a_final)(d)), "a_final", d);
@@ -313,6 +340,7 @@ TEST(MinJerk, CostGradientMatchesFiniteDifferences) {
     MinJerkProblem p = random_problem(rng, M, /*soft=*/trial % 2 == 1);
     // Keep the objective O(1..1e4) so that finite differences stay accurate.
     for (double& T : p.durations) T = 0.3 + T;
+    p.free_v_final = trial % 4 == 3;
     expect_gradient_matches(p, trial);
   }
 }

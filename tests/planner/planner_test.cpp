@@ -155,6 +155,32 @@ TEST(Plan, RungSmoothedOkJunctionTurnDrawnAsAPolyline) {
   EXPECT_EQ(strict.soft_weight, result.soft_weight);
 }
 
+TEST(Plan, RungInfeasibleBrakesHarderWhenTheWaypointsStopSooner) {
+  // At 15 m/s with v_max = 10 no plan meets the limits. The waypoints stop after 15 m, which
+  // needs 7.5 m/s^2: the fallback stops there instead of braking at decel (4.5, 25 m).
+  PlanRequest r;
+  r.v0 = Vector2d(15.0, 0.0);
+  r.limits.v_max = 10.0;
+  for (int i = 1; i <= 40; ++i) {
+    const double t = std::min(0.1 * i, 2.0);
+    r.waypoints.push_back(Vector2d(15.0 * t - 3.75 * t * t, 0.0));
+  }
+  const PlanResult result = plan(r);
+  ASSERT_EQ(result.status, PlanStatus::infeasible);
+  const double end = result.trajectory.duration();
+  EXPECT_NEAR(result.trajectory.position(end).x(), 15.0, 1e-6);
+  EXPECT_NEAR(result.trajectory.derivative(2, 0.5).norm(), 7.5, 1e-9);
+  // A stop beyond what decel needs brakes at decel; one that would need more than
+  // emergency_decel brakes at emergency_decel.
+  for (auto [stop_m, decel] : {std::pair{40.0, r.limits.decel}, std::pair{5.0, r.limits.emergency_decel}}) {
+    r.waypoints.assign(40, Vector2d(stop_m, 0.0));
+    for (int i = 0; i < 5; ++i) r.waypoints[i] = Vector2d(stop_m * (i + 1) / 6.0, 0.0);
+    const PlanResult other = plan(r);
+    ASSERT_EQ(other.status, PlanStatus::infeasible) << stop_m;
+    EXPECT_NEAR(other.trajectory.derivative(2, 0.5).norm(), decel, 1e-9) << stop_m;
+  }
+}
+
 TEST(Plan, SumoDriverThatDawdlesIsOkWithinTheKnotAccelOfItsVtype) {
   // A Krauss driver accelerating at up to SUMO's accel (2.6) with sigma = 0.5: each step takes
   // up to sigma * accel * dt off. The quintic through those positions reaches more than 2.6 at
@@ -201,6 +227,41 @@ TEST(Plan, RungSoftZigZagWaypointsMeetTheLimitsFartherThanTheTolerance) {
   EXPECT_NE(result.hard_knots.violations(r.limits).find("lat_accel"), std::string::npos);
   // And the end stays hard.
   EXPECT_LT((result.trajectory.position(4.0) - r.waypoints.back()).norm(), 1e-9);
+}
+
+TEST(Plan, RungSoftWithAFreeEndForAHorizonThatEndsInsideATooTightTurn) {
+  // idm's request at 9.0 s of family777-000 (`make-scenarios.sh family 777 8`), in its own frame:
+  // braking from 11.4 m/s into a right turn whose smoothed lane centre bends at a radius of about
+  // 4 m, tighter than the default passenger steers (tan(0.6) / 3 m: 4.4 m), and the horizon ends
+  // inside it. With the estimated end velocity the end pose is one that no path within the
+  // steering bound reaches, however soft the waypoints or slow the timing; with the end velocity
+  // free, a path that ends a little wider meets every limit.
+  PlanRequest r;
+  r.v0 = Vector2d(11.358, 0.058);
+  r.a0 = Vector2d(-2.312, 0.222);
+  r.theta0 = 0.00511;
+  r.waypoints = {
+      {1.127, -0.000}, {2.234, -0.000}, {3.321, -0.000}, {4.388, -0.001}, {5.434, -0.001},
+      {6.460, -0.002}, {7.466, -0.002}, {8.451, -0.002}, {9.415, -0.003}, {10.360, -0.003},
+      {11.283, -0.004}, {12.187, -0.004}, {13.070, -0.005}, {13.932, -0.005}, {14.774, -0.006},
+      {15.596, -0.006}, {16.396, -0.006}, {17.177, -0.007}, {17.937, -0.007}, {18.676, -0.007},
+      {19.395, -0.009}, {20.093, -0.015}, {20.771, -0.021}, {21.428, -0.026}, {22.064, -0.037},
+      {22.679, -0.057}, {23.274, -0.081}, {23.847, -0.120}, {24.397, -0.179}, {24.921, -0.270},
+      {25.417, -0.397}, {25.881, -0.558}, {26.309, -0.753}, {26.695, -0.985}, {27.042, -1.246},
+      {27.355, -1.538}, {27.632, -1.857}, {27.875, -2.199}, {28.085, -2.564}, {28.260, -2.949}};
+  const PlanResult result = plan(r);
+  ASSERT_TRUE(result.status == PlanStatus::ok || result.status == PlanStatus::soft) << to_string(result.status);
+  EXPECT_TRUE(result.free_end);
+  EXPECT_GT(result.soft_weight, 0.0);
+  EXPECT_NE(result.hard_knots.violations(r.limits).find("steer"), std::string::npos);
+  EXPECT_TRUE(check_knots(result.trajectory, r.limits).within(r.limits));
+  EXPECT_LT((result.trajectory.position(4.0) - r.waypoints.back()).norm(), 1e-9);  // the end stays
+  // The same end velocity, given: nothing meets the limits at the requested timing.
+  r.v_final = make_problem(r).v_final;
+  const PlanResult fixed = plan(r);
+  EXPECT_FALSE(fixed.free_end);
+  EXPECT_TRUE(fixed.status == PlanStatus::stretched || fixed.status == PlanStatus::infeasible)
+      << to_string(fixed.status);
 }
 
 TEST(Plan, RungStretchedTooFastWaypoints) {
@@ -342,25 +403,24 @@ TEST(Plan, StartFromRestWithLateralNoiseLeavesAlongTheHeading) {
 }
 
 TEST(Plan, CreepInAQueueIsOk) {
-  // 0.3 m/s in a queue with 1 mm of lateral wiggle. The bicycle's steering bound at that speed
-  // (the rule before creep_speed, here creep_speed = 0) reads the wiggle as kappa ~ 10 1/m and
-  // rejects every plan, which left the ego braking for good.
+  // 0.1 m/s in a queue with 1 mm of lateral wiggle, which the steering check reads as kappa ~ 100
+  // 1/m: the plan smooths it within the tolerance and never rolls back. (Before the end velocity
+  // was fitted over six points and could be left free, and before creep_speed, every plan here
+  // was rejected, which left the ego braking for good.)
   const double theta0 = -1.2;
   const Vector2d h(std::cos(theta0), std::sin(theta0)), left(-h.y(), h.x());
   PlanRequest r;
   r.p0 = Vector2d(-4.0, 7.0);
   r.theta0 = theta0;
-  r.v0 = 0.3 * h;
+  r.v0 = 0.1 * h;
   r.a0 = Vector2d::Zero();
   for (int i = 1; i <= 40; ++i) {
-    r.waypoints.push_back(r.p0 + (0.03 * i) * h + 0.001 * std::sin(2.3 * i) * left);
+    r.waypoints.push_back(r.p0 + (0.01 * i) * h + 0.001 * std::sin(2.3 * i) * left);
   }
   const PlanResult result = plan(r);
   ASSERT_EQ(result.status, PlanStatus::ok) << result.hard_knots.violations(r.limits);
   EXPECT_LE(result.max_deviation, r.fallback.waypoint_tolerance);
   EXPECT_EQ(heading_stats(result.trajectory, theta0, 4.0).min_forward_speed, 0.0);
-  r.limits.creep_speed = 0.0;
-  EXPECT_EQ(plan(r).status, PlanStatus::infeasible);
 }
 
 TEST(Plan, StopAtALineIsOkAndNeverRollsBack) {
@@ -481,6 +541,31 @@ TEST(Plan, FinalVelocityEstimateIsExactForConstantAcceleration) {
   std::vector<Vector2d> nodes = {Vector2d::Zero(), r.v0 * 0.1 + 0.5 * a * 0.01,
                                  r.v0 * 0.3 + 0.5 * a * 0.09};
   EXPECT_LT((estimate_final_velocity(nodes, {0.1, 0.2}) - (r.v0 + a * 0.3)).norm(), 1e-12);
+  // Over more nodes than the fit takes (six), too.
+  std::vector<Vector2d> many = {Vector2d::Zero()};
+  std::vector<double> gaps;
+  t = 0.0;
+  for (int i = 1; i <= 9; ++i) {
+    gaps.push_back(0.05 + 0.02 * i);
+    t += gaps.back();
+    many.push_back(r.v0 * t + 0.5 * a * t * t);
+  }
+  EXPECT_LT((estimate_final_velocity(many, gaps) - (r.v0 + a * t)).norm(), 1e-9);
+}
+
+TEST(Plan, FinalVelocityEstimateIsNotSetByTheNoiseOfTheLastThreePoints) {
+  // A drive at 10 m/s with +-1 cm of alternating lateral noise: the quadratic through the last
+  // three points amplifies it into a sideways velocity of about 0.4 m/s, which the solution must
+  // end with; the fit over six points is off by less than half of that.
+  std::vector<Vector2d> nodes;
+  const std::vector<double> gaps(9, 0.1);
+  for (int i = 0; i < 10; ++i) nodes.push_back(Vector2d(i, i % 2 ? 0.01 : -0.01));
+  const Vector2d truth(10.0, 0.0);
+  const std::vector<Vector2d> last_three(nodes.end() - 3, nodes.end());
+  const double three = (estimate_final_velocity(last_three, {0.1, 0.1}) - truth).norm();
+  const double six = (estimate_final_velocity(nodes, gaps) - truth).norm();
+  EXPECT_GT(three, 0.3);
+  EXPECT_LT(six, 0.5 * three);
 }
 
 TEST(Plan, UnequalDurationsInterpolate) {

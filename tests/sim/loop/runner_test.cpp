@@ -149,5 +149,36 @@ TEST_F(RunnerTest, AReplayedBackgroundMatchesTheReferenceFrameByFrame) {
   EXPECT_LT(worst, 0.01);     // m
 }
 
+// The ego's speed in a closed-loop frame is the speed it was driven with. SUMO's own figure for
+// a placed car lags on a junction's lanes (by up to 3 m/s, for several ticks), and a policy that
+// plans from it asks for a jump. Through the turns of a generated network (ctest's fixture
+// family_set), the speed matches the displacement of each tick to within what the acceleration
+// changes over a tick.
+TEST_F(RunnerTest, TheEgosSpeedInAFrameIsTheSpeedItWasDrivenWith) {
+  RunOptions options;
+  std::vector<Frame> frames;
+  options.on_frame = [&](const Frame& f, const RoadMap&) { frames.push_back(f); };
+  agent::TrackPolicy track;
+  Scenario s = load_scenario(std::string(BEVSIM_FAMILY_SET) + "/family13-000/family13-000.yaml");
+  s.duration_s = 60.0;
+  const ScenarioResult r = run_scenario(s, 1, track, options);
+  ASSERT_EQ(r.status, "ok") << r.error;
+  ASSERT_GT(frames.size(), 200u);
+  double worst = 0.0, turned = 0.0;
+  for (std::size_t k = 2; k < frames.size(); ++k) {
+    const Actor& now = frames[k].ego;
+    const Actor& before = frames[k - 1].ego;
+    const double stepped = (now.pose.position() - before.pose.position()).norm() / 0.1;
+    // The mean speed over the tick is the frame's speed, less half a tick of acceleration.
+    const double expected = now.speed - 0.05 * now.accel;
+    worst = std::max(worst, std::abs(stepped - expected));
+    turned += std::abs(std::remainder(now.pose.yaw - before.pose.yaw, 2.0 * M_PI));
+  }
+  EXPECT_GT(turned, 1.5);   // rad: the route turns at junctions
+  // m/s: a new plan may change the acceleration within the tick; SUMO's own figure is off by
+  // 1.7 m/s here.
+  EXPECT_LT(worst, 0.5);
+}
+
 }  // namespace
 }  // namespace bevsim

@@ -315,6 +315,32 @@ TEST(SpeedLimitAhead, BrakesForALowerLimitAheadAtTheGivenDecel) {
   EXPECT_DOUBLE_EQ(path.speed_limit_ahead(120.0, decel), kE1Limit) << "a higher limit ahead does not count";
 }
 
+TEST(CurveSpeedLimits, AreTheSpeedOfTheLateralAccelerationInABendAndNoneOnStraights) {
+  // 20 m straight, a quarter circle of radius 10 m in 1 m steps, 20 m straight.
+  RoutePath path;
+  auto add = [&](const Vec2& p) {
+    path.arc.push_back(path.points.empty() ? 0.0 : path.arc.back() + (p - path.points.back()).norm());
+    path.points.push_back(p);
+  };
+  for (int i = 0; i <= 20; ++i) add(Vec2(i, 0.0));
+  for (int k = 1; k <= 15; ++k) {
+    const double a = -M_PI / 2 + k * (M_PI / 2) / 15;
+    add(Vec2(20.0 + 10.0 * std::cos(a), 10.0 + 10.0 * std::sin(a)));
+  }
+  for (int i = 1; i <= 20; ++i) add(Vec2(30.0, 10.0 + i));
+  const std::vector<double> v = curve_speed_limits(path, 4.0);
+  ASSERT_EQ(v.size(), path.points.size());
+  EXPECT_TRUE(std::isinf(v[5]));             // straight
+  EXPECT_TRUE(std::isinf(v.back()));         // straight, and the end of the path
+  EXPECT_NEAR(v[28], std::sqrt(40.0), 0.1);  // the middle of the bend: sqrt(a R)
+  // What is ahead is met braking at 2 m/s^2: from 10 m along, the bend's middle is reached at
+  // sqrt(40) by braking from at most sqrt(40 + 2 * 2 * d).
+  const double ahead = limit_ahead(path, v, 10.0, 2.0);
+  EXPECT_LE(ahead, std::sqrt(40.0 + 4.0 * (path.arc[28] - 10.0)) + 1e-9);
+  EXPECT_GT(ahead, std::sqrt(40.0) + 1.0);
+  EXPECT_TRUE(std::isinf(limit_ahead(path, v, path.length(), 2.0)));
+}
+
 TEST(SmoothCorners, RoundsEveryCornerAndKeepsTheEndsLanesAndLaneEnds) {
   const RoadMap map = two_edge_map();
   const RoutePath path = build_route_path(map, {"E0", "E1"}, Pose{0.0, -1.6, 0.0});
