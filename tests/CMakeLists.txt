@@ -85,8 +85,9 @@ target_compile_definitions(test_tools_osm_cli_test PRIVATE BEVSIM_OSM_SET="${osm
 
 # Lane changes take time in every recording: a generated family, made once by this fixture.
 set(family_set ${CMAKE_BINARY_DIR}/test-tmp/family-set)
-add_test(NAME tools.family_set COMMAND bash ${PROJECT_SOURCE_DIR}/tools/make-scenarios.sh family ${family_set} 13 4)
-set_tests_properties(tools.family_set PROPERTIES FIXTURES_SETUP family_set ENVIRONMENT SUMO_HOME=/usr/share/sumo)
+# Not named tools.*: the runner's tests (sim.loop, which the asan preset runs) need it too.
+add_test(NAME fixtures.family_set COMMAND bash ${PROJECT_SOURCE_DIR}/tools/make-scenarios.sh family ${family_set} 13 4)
+set_tests_properties(fixtures.family_set PROPERTIES FIXTURES_SETUP family_set ENVIRONMENT SUMO_HOME=/usr/share/sumo)
 bevsim_test(tools/lane_change_cli_test LIBS bevsim_tools FIXTURE family_set)
 # The runner's tests drive one of the family's networks too (turns at junctions).
 bevsim_test(sim/loop/runner_test LIBS bevsim_sim_loop bevsim_agent_plain FIXTURE family_set)
