@@ -118,7 +118,7 @@ std::size_t add_join(WalkedPath& path, const ExtendedReference& reference, const
     if (j > first) along += (reference.position(j) - reference.position(j - 1)).norm();
     if (along >= join_m) break;
     const double u = along / join_m;
-    path.add(reference.position(j) + (1.0 - u * u * (3.0 - 2.0 * u)) * offset);
+    path.add(reference.position(j) + fade_out(u) * offset);
   }
   return j;
 }

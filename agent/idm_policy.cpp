@@ -137,8 +137,7 @@ Decision IdmPolicy::decide(const PolicyInput& input) {
   }
   const double join_m = std::max({kJoinMinM, kJoinPerOffset * offset.norm(), kJoinHeadwayS * ego.speed});
   auto joined = [&](double s) {
-    const double u = std::min(1.0, (s - s0) / join_m);
-    return Vec2(path_.point_at(s) + (1.0 - u * u * (3.0 - 2.0 * u)) * (offset + (s - s0) * turn));
+    return Vec2(path_.point_at(s) + fade_out((s - s0) / join_m) * (offset + (s - s0) * turn));
   };
   decision.waypoints_ego.reserve(kDecisionSteps);
   double s = s0, v = ego.speed, gap = lead_gap;
@@ -148,10 +147,14 @@ Decision IdmPolicy::decide(const PolicyInput& input) {
     // approaches a lower desired speed at well under comfort_decel_mps2, so it would enter a
     // curve too fast. Below the cap's braking curve it drives as the IDM; above it, it brakes
     // down the curve (at up to max_decel_mps2).
-    const double curve_cap = limit_ahead(path_, curve_limits_, s, params_.comfort_decel_mps2);
-    const double v0 = std::min(params_.desired_speed_mps > 0.0 ? params_.desired_speed_mps
-                                                               : path_.speed_limit_ahead(s, params_.comfort_decel_mps2),
-                               curve_cap);
+    // A cap above both the desired speed and the fastest this step can reach changes nothing,
+    // so the walk ahead needs to go no farther than braking from the higher of the two takes.
+    const double desired = params_.desired_speed_mps > 0.0 ? params_.desired_speed_mps
+                                                           : path_.speed_limit_ahead(s, params_.comfort_decel_mps2);
+    const double curve_cap =
+        limit_ahead(path_, curve_limits_, s, params_.comfort_decel_mps2,
+                    std::max(v + params_.max_accel_mps2 * dt, desired));
+    const double v0 = std::min(desired, curve_cap);
     double accel = params_.max_accel_mps2 * (1.0 - std::pow(v / std::max(v0, 0.1), params_.exponent));
     if (std::isfinite(gap)) {
       const double dv = v - lead_speed;

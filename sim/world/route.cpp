@@ -45,12 +45,13 @@ double RoutePath::speed_limit_ahead(double s, double decel) const {
   return limit_ahead(*this, limits, s, decel);
 }
 
-double limit_ahead(const RoutePath& path, const std::vector<double>& limits, double s, double decel) {
+double limit_ahead(const RoutePath& path, const std::vector<double>& limits, double s, double decel,
+                   double ceiling) {
   const std::vector<double>& arc = path.arc;
-  if (limits.empty() || arc.empty()) return std::numeric_limits<double>::infinity();
+  if (limits.empty() || arc.empty()) return ceiling;
   const auto next = std::upper_bound(arc.begin(), arc.end(), s);
-  double v = limits[std::min(limits.size() - 1,
-                             static_cast<std::size_t>(std::max<long>(0, next - arc.begin() - 1)))];
+  double v = std::min(ceiling, limits[std::min(limits.size() - 1,
+                                               static_cast<std::size_t>(std::max<long>(0, next - arc.begin() - 1)))]);
   for (auto it = next; it != arc.end(); ++it) {
     const std::size_t i = static_cast<std::size_t>(it - arc.begin());
     if (i >= limits.size()) break;

@@ -3,6 +3,7 @@
 // follow its route and by the scorer to measure progress along the route.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,8 +34,11 @@ struct RoutePath {
 
 // m/s, the highest speed at arc length s of `path` from which every limit of `limits` (one per
 // point of the path, the limit of the segment that starts there) ahead can still be met braking
-// at `decel` (m/s^2, > 0), as RoutePath::speed_limit_ahead computes it for the lanes' limits.
-double limit_ahead(const RoutePath& path, const std::vector<double>& limits, double s, double decel);
+// at `decel` (m/s^2, > 0), as RoutePath::speed_limit_ahead computes it for the lanes' limits,
+// and at most `ceiling` (m/s): the walk ahead stops where braking from the ceiling reaches any
+// limit, so that limits of +infinity (straights) do not make it walk to the path's end.
+double limit_ahead(const RoutePath& path, const std::vector<double>& limits, double s, double decel,
+                   double ceiling = std::numeric_limits<double>::infinity());
 
 // m/s per point of `path`: the speed at which its curvature there takes `lat_accel` (m/s^2,
 // > 0), sqrt(lat_accel / kappa), with kappa the turn between the chords over the `window_m`

@@ -12,6 +12,11 @@ double wrap_angle(double rad) {
   return wrapped - M_PI;
 }
 
+double fade_out(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return 1.0 - u * u * (3.0 - 2.0 * u);
+}
+
 Vec2 Pose::heading() const { return {std::cos(yaw), std::sin(yaw)}; }
 
 bool Pose::is_finite() const { return std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw); }

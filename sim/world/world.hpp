@@ -24,6 +24,10 @@ using Polygon = std::vector<Vec2>;     // simple polygon, world frame, implicitl
 
 // Wraps an angle in radians to (-pi, pi].
 double wrap_angle(double rad);
+// The weight of a smooth join at u in [0, 1] of its length: 1 at the start, 0 at the end, a
+// smoothstep between (flat at both ends, so the join leaves and meets along its ends' lines);
+// clamped outside.
+double fade_out(double u);
 
 // A 2D pose: the box centre in world coordinates and the heading.
 struct Pose {
