@@ -265,14 +265,16 @@ int eval_command(const EvalArgs& args) {
                     {"context", args.context},
                     {"failed_decisions", predictor.failures()},  // scored as braking
                     {"metrics", summary}};
-  write_file_atomic(args.out + "/results.json", dump_json(doc));
+  AtomicFileSet files;  // both files replace an earlier evaluation's, or neither does
+  files.add(args.out + "/results.json", dump_json(doc));
   nlohmann::json run = provenance();
   run["command"] = "eval-open";
   run["input"] = args.data;
   run["policy"] = args.policy;
   if (args.policy.rfind("gpt:", 0) == 0) run["model_hash"] = file_hash(args.policy.substr(4));
   run["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  write_file_atomic(args.out + "/run.json", dump_json(run));
+  files.add(args.out + "/run.json", dump_json(run));
+  files.commit();
   if (predictor.failures() > 0)
     std::printf("eval-open: %ld decisions failed and were scored as braking\n", predictor.failures());
   std::printf("eval-open %s: %zu decisions in %zu scenes; ADE@2s %.3f FDE@2s %.3f ADE@4s %.3f FDE@4s %.3f\n",

@@ -128,6 +128,9 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const Policy& 
                       const std::string& command, const std::string& policy_spec,
                       std::chrono::steady_clock::time_point wall_start) {
   int failed = 0;
+  // Every file of --out is written before any replaces an earlier run's, so that a failure
+  // (a full disk) leaves that run whole.
+  AtomicFileSet files;
   std::map<std::string, std::string> file_of;
   for (const SuiteItem& item : suite.items) file_of[item.scenario.name] = item.scenario.file;
   for (const ScenarioResult& r : results) {
@@ -137,10 +140,10 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const Policy& 
                             {"scenario_file", file_of[r.name]},
                             {"ego_path", r.ego_path}, {"reference_path", r.reference_path},
                             {"events", to_json(r)["events"]}};
-    write_file_atomic(path_inside(dir, trajectory_file(r.name, r.seed)), json_text(trace) + "\n");
+    files.add(path_inside(dir, trajectory_file(r.name, r.seed)), json_text(trace) + "\n");
   }
   const std::string results_path = dir + "/results.json";
-  write_file_atomic(results_path,
+  files.add(results_path,
                     dump_json(results_document(suite.name, policy.name(), results, run_settings(options))));
   nlohmann::json run = provenance();
   run["command"] = command;
@@ -152,7 +155,8 @@ int write_run_outputs(const std::string& dir, const Suite& suite, const Policy& 
   run["seeds"] = nlohmann::json::array();
   for (const SuiteItem& item : suite.items) run["seeds"].push_back(item.seed);
   run["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  write_file_atomic(dir + "/run.json", dump_json(run));
+  files.add(dir + "/run.json", dump_json(run));
+  files.commit();
   std::printf("wrote %s (%zu scenarios, %d failed)\n", results_path.c_str(), results.size(), failed);
   return failed;
 }

@@ -396,17 +396,29 @@ void LogReader::check_stored_frames() const {
   }
   if (rc != SQLITE_DONE) c.fail("cannot check the stored frames");
 
-  // Time runs forward within a run, and every stored number is finite (SQLite keeps inf; the
-  // frame reader refuses it too, but only for the frames it reads).
+  // Time runs forward within a run, one tick at a time: a run records every tick, so a gap is
+  // frames that went missing.
   Stmt order(c,
-             "SELECT f.run_id, f.idx, f.t, g.t FROM frame f JOIN frame g ON g.run_id = f.run_id AND g.idx = f.idx + 1 "
-             "WHERE NOT (g.t > f.t) LIMIT 1");
-  if ((rc = sqlite3_step(order.get())) == SQLITE_ROW)
-    throw Error(c.path + ": corrupt log: run " + column_text(order.get(), 0) + ": frame " +
-                std::to_string(sqlite3_column_int64(order.get(), 1) + 1) + " (t = " + column_text(order.get(), 3) +
-                " s) does not come after frame " + column_text(order.get(), 1) + " (t = " +
-                column_text(order.get(), 2) + " s)");
+             "SELECT f.run_id, f.idx, f.t, g.t, r.dt, g.t > f.t FROM frame f JOIN frame g ON g.run_id = f.run_id AND "
+             "g.idx = f.idx + 1 JOIN run r ON r.id = f.run_id WHERE NOT (abs((g.t - f.t) - r.dt) <= 1e-6 * r.dt) "
+             "LIMIT 1");
+  if ((rc = sqlite3_step(order.get())) == SQLITE_ROW) {
+    sqlite3_stmt* o = order.get();
+    throw Error(c.path + ": corrupt log: run " + column_text(o, 0) + ": frame " +
+                std::to_string(sqlite3_column_int64(o, 1) + 1) + " (t = " + column_text(o, 3) + " s) " +
+                (sqlite3_column_int(o, 5) != 0 ? "is not one tick of " + column_text(o, 4) + " s after"
+                                               : std::string("does not come after")) +
+                " frame " + column_text(o, 1) + " (t = " + column_text(o, 2) + " s)");
+  }
   if (rc != SQLITE_DONE && rc != SQLITE_ROW) c.fail("cannot check the frame times");
+  // An actor keeps its kind through a run (SUMO never changes a vehicle's class into a person).
+  Stmt kinds(c,
+             "SELECT f.run_id, a.actor_id FROM actor_state a JOIN frame f ON f.id = a.frame_id GROUP BY f.run_id, "
+             "a.actor_id HAVING min(a.kind) <> max(a.kind) LIMIT 1");
+  if ((rc = sqlite3_step(kinds.get())) == SQLITE_ROW)
+    throw Error(c.path + ": corrupt log: run " + column_text(kinds.get(), 0) + ": actor '" +
+                column_text(kinds.get(), 1) + "' changes its kind between frames");
+  if (rc != SQLITE_DONE && rc != SQLITE_ROW) c.fail("cannot check the actors' kinds");
   // Every value finite (SQLite keeps inf: above DBL_MAX), and none that no SUMO actor can have
   // (within_actor_range). One scan of the table for both.
   Stmt values(c,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
 
@@ -190,6 +191,51 @@ MetricRange metric_range(const MetricInfo& info) {
           unit == "count" ? "a count" : unit == "m" ? "a distance" : unit == "s" ? "a time" : "never negative"};
 }
 
+// What one scenario's metrics say about each other, as a run writes them (metrics F5 of the
+// hardening issue: a merge took `collisions@full` 3 beside `CR@full` 0):
+//  - a scene's CR, OR and ORda are 0 or 1 (it collided, or left the road, or did not), and once
+//    1 they stay 1 at every longer horizon;
+//  - CR@full is 1 exactly when collisions@full counts at least one collision;
+//  - the planner's shares of decisions (ok, soft, stretched, infeasible, policy failure) add up
+//    to 1 when all five are there.
+void check_metrics_agree(const std::map<std::string, double>& metrics, const std::string& entry) {
+  const auto value = [&](const std::string& key) -> std::optional<double> {
+    const auto it = metrics.find(key);
+    return it == metrics.end() ? std::nullopt : std::optional<double>(it->second);
+  };
+  const auto text = [](double v) { return nlohmann::json(v).dump(); };
+  for (const char* name : {"CR", "OR", "ORda"}) {
+    std::optional<std::pair<std::string, double>> shorter;
+    for (std::size_t i = 0; i <= std::size(kHorizonsS); ++i) {
+      const std::string key = metric_key(name, i < std::size(kHorizonsS) ? std::optional<double>(kHorizonsS[i]) : std::nullopt);
+      const std::optional<double> v = value(key);
+      if (!v) continue;
+      if (*v != 0.0 && *v != 1.0)
+        throw Error(entry + key + ": " + text(*v) + " for one scene, which is 0 or 1 (the suite's share is in its summary)");
+      if (shorter && shorter->second > *v)
+        throw Error(entry + key + ": " + text(*v) + " contradicts " + shorter->first + " = " + text(shorter->second) +
+                    " (what happened within a shorter horizon happened within a longer one)");
+      shorter = std::make_pair(key, *v);
+    }
+  }
+  const std::optional<double> cr = value("CR@full"), collisions = value("collisions@full");
+  if (cr && collisions && (*cr == 1.0) != (*collisions > 0.0))
+    throw Error(entry + "collisions@full: " + text(*collisions) + " contradicts CR@full = " + text(*cr) +
+                " (a scene collided exactly when it counts a collision)");
+  double sum = 0.0;
+  int present = 0;
+  for (const char* key : {"planner_ok_share@full", "planner_soft_share@full", "planner_stretched_share@full",
+                          "planner_infeasible_share@full", "policy_failure_share@full"})
+    if (const std::optional<double> v = value(key)) {
+      sum += *v;
+      ++present;
+    }
+  constexpr double kRoundingSlack = 1e-6;  // results round each metric to 1e-9
+  if (present == 5 && std::abs(sum - 1.0) > kRoundingSlack)
+    throw Error(entry + "planner_*_share@full and policy_failure_share@full add up to " + text(sum) +
+                ", not 1 (every decision has exactly one outcome)");
+}
+
 }  // namespace
 
 void check_result_metrics(const ResultsDocument& doc, const std::string& where) {
@@ -209,7 +255,10 @@ void check_result_metrics(const ResultsDocument& doc, const std::string& where) 
         throw Error(entry + key + ": " + nlohmann::json(value).dump() + " is a share, so in [0, 1]");
       if (!(value >= range.lo))
         throw Error(entry + key + ": " + nlohmann::json(value).dump() + " is " + range.what + ", so >= 0");
+      if (std::string(info->unit) == "count" && value != std::floor(value))
+        throw Error(entry + key + ": " + nlohmann::json(value).dump() + " is a count, so a whole number");
     }
+    check_metrics_agree(r.metrics, entry);
   }
 }
 

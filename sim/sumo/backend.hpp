@@ -257,14 +257,14 @@ class Backend final : public SumoBackend {
       const std::vector<std::string> persons = sumo_api::Person::getIDList();
       refresh_known(vehicles, known_vehicles_, [&](const std::string& id) {
         const auto& [length, width] = vehicle_geometry(id);
-        return KnownActor{id, kinds_.at(id), length, width};
+        return KnownActor{id, kinds_.at(id), length, width, Pose{}, 0.0, -1};
       });
       refresh_known(persons, known_persons_, [&](const std::string& id) {
         const auto& [length, width] = person_geometry(id);
-        return KnownActor{id, ActorKind::pedestrian, length, width};
+        return KnownActor{id, ActorKind::pedestrian, length, width, Pose{}, 0.0, -1};
       });
       f.actors.reserve(vehicles.size() + persons.size());
-      for (const KnownActor& known : known_vehicles_) {
+      for (KnownActor& known : known_vehicles_) {
         if (known.id == scenario_.ego.id) {
           f.ego = read_vehicle(known);
         } else {
@@ -374,11 +374,15 @@ class Backend final : public SumoBackend {
     return it->second;
   }
 
-  // What never changes for an actor, kept for the ids of the last snapshot.
+  // What never changes for an actor, kept for the ids of the last snapshot, and where the
+  // centre of a vehicle that SUMO drives was (see read_vehicle).
   struct KnownActor {
     std::string id;
     ActorKind kind = ActorKind::vehicle;
     double length = 0.0, width = 0.0;
+    Pose pose;              // the vehicle's pose and speed in the snapshot of tick `pose_tick`
+    double speed = 0.0;
+    long pose_tick = -1;    // -1 before the first snapshot
   };
 
   // Makes `known` hold the actors of `ids`, in their order. Both lists come sorted from SUMO, so
@@ -398,16 +402,35 @@ class Backend final : public SumoBackend {
     known.swap(known_scratch_);
   }
 
-  Actor read_vehicle(const KnownActor& known) const {
+  // A vehicle that SUMO drives has its pose follow its front bumper (centre_trailing_front):
+  // SUMO's angle snaps where a car's back passes from one lane's shape to the next (junction
+  // exits), which swung the centre sideways by up to a metre in one tick. A vehicle that bevsim
+  // places (the ego in the closed loop, a replayed background) keeps the angle it was given.
+  Actor read_vehicle(KnownActor& known) const {
     Actor a;
     a.id = known.id;
     a.kind = known.kind;
     a.length = known.length;
     a.width = known.width;
     const libsumo::TraCIPosition p = sumo_api::Vehicle::getPosition(known.id);
-    a.pose = pose_from_sumo(p.x, p.y, sumo_api::Vehicle::getAngle(known.id), known.length);
     a.speed = sumo_api::Vehicle::getSpeed(known.id);
     a.accel = sumo_api::Vehicle::getAcceleration(known.id);
+    const bool placed = (options_.ego_mode == EgoMode::external && known.id == scenario_.ego.id) ||
+                        replayed_.count(known.id) > 0;
+    std::optional<Pose> followed;
+    if (!placed && known.pose_tick == ticks_) {
+      followed = known.pose;  // a second snapshot of the same tick
+    } else if (!placed && known.pose_tick >= 0) {
+      const double lane_travel = std::max(known.speed, a.speed) * scenario_.step_length_s *
+                                 static_cast<double>(ticks_ - known.pose_tick);
+      followed = centre_trailing_front(known.pose, Vec2(p.x, p.y), lane_travel, known.length);
+    }
+    a.pose = followed ? *followed : pose_from_sumo(p.x, p.y, sumo_api::Vehicle::getAngle(known.id), known.length);
+    if (known.pose_tick != ticks_) {
+      known.pose = a.pose;
+      known.speed = a.speed;
+      known.pose_tick = ticks_;
+    }
     return a;
   }
 

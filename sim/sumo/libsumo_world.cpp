@@ -29,6 +29,26 @@ Vec2 sumo_front_from_pose(const Pose& centre, double length_m) {
   return centre.position() + 0.5 * length_m * centre.heading();
 }
 
+std::optional<Pose> centre_trailing_front(const Pose& last, const Vec2& front, double lane_travel_m, double length_m) {
+  const double half = 0.5 * length_m;
+  const Vec2 step = front - sumo_front_from_pose(last, length_m);
+  if (!(step.norm() <= kTrailingJumpM)) return std::nullopt;
+  const Vec2 left(-std::sin(last.yaw), std::cos(last.yaw));
+  const double sideways = step.dot(left);
+  const double lane_change =
+      std::min(std::abs(sideways), std::sqrt(std::max(0.0, step.squaredNorm() - lane_travel_m * lane_travel_m)));
+  const Vec2 shifted = last.position() + std::copysign(lane_change, sideways) * left;
+  const Vec2 towards = front - shifted;
+  const double reach = towards.norm();
+  if (!(reach > 1e-9)) return std::nullopt;
+  const Vec2 heading = towards / reach;
+  Pose pose;
+  pose.x = front.x() - half * heading.x();
+  pose.y = front.y() - half * heading.y();
+  pose.yaw = std::atan2(heading.y(), heading.x());
+  return pose;
+}
+
 namespace detail {
 std::unique_ptr<SumoBackend> make_gui_backend(const Scenario& scenario, int seed, const SumoOptions& options);
 }

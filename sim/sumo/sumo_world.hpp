@@ -7,6 +7,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,21 @@ double sumo_angle_from_yaw(double yaw_rad);    // inverse, in [0, 360)
 Pose pose_from_sumo(double front_x, double front_y, double angle_deg, double length_m);
 // Front-bumper position (as moveToXY takes it) from a centre pose and length.
 Vec2 sumo_front_from_pose(const Pose& centre, double length_m);
+// The pose of a vehicle that SUMO drives, from its pose one tick before, its front bumper now,
+// and the distance it may have driven along its lane in the tick (SUMO's speed times the
+// tick, the larger of the speeds before and after). The front's step splits in two:
+//  - what the lane does not explain is a lane change (SUMO shifts a car sideways, at walking
+//    pace even while it stands): the centre shifts with the front, perpendicular to the heading,
+//    by sqrt(step^2 - lane_travel^2), at most the step's own sideways part;
+//  - the rest is driving: the centre trails the front at half the length, along the line
+//    between them, so that it moves along its heading (the planner's model of a car,
+//    planner/limits.hpp) and turns only as fast as the front's path bends.
+// SUMO's own angle, the chord from its back to its front along the lanes, snaps where the back
+// passes from one lane's shape to the next (junction exits), which swung the centre sideways by
+// up to a metre in one tick. nullopt where the front moved further than kTrailingJumpM in one
+// tick (SUMO teleported the vehicle): the caller then takes SUMO's angle.
+inline constexpr double kTrailingJumpM = 10.0;
+std::optional<Pose> centre_trailing_front(const Pose& last, const Vec2& front, double lane_travel_m, double length_m);
 
 // Who drives the ego.
 enum class EgoMode {

@@ -24,7 +24,10 @@ std::string atomic_temporary_prefix(const std::string& path) {
   return path.substr(0, name_start + keep) + ".tmp.";
 }
 
-void write_file_atomic(const std::string& path, const std::string& contents) {
+namespace {
+
+// Writes `contents` to `path`'s temporary file (flushed to disk) and returns its name.
+std::string write_temporary(const std::string& path, const std::string& contents) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   std::error_code ec;
@@ -39,22 +42,54 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
   if (fs::exists(fs::symlink_status(target, ec)) && !fs::is_regular_file(target, ec) && !fs::is_symlink(target, ec))
     throw Error(path + ": cannot write: it exists and is not a regular file (a device, FIFO or socket)");
   const std::string tmp = atomic_temporary_prefix(path) + std::to_string(::getpid());
-  {
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw Error(path + ": cannot write: " + std::strerror(errno));
-    const bool ok = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size() &&
-                    std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;
-    const int saved = errno;
-    std::fclose(f);
-    if (!ok) {
-      std::remove(tmp.c_str());
-      throw Error(path + ": cannot write: " + std::strerror(saved));
-    }
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw Error(path + ": cannot write: " + std::strerror(errno));
+  const bool ok = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size() &&
+                  std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;
+  const int saved = errno;
+  std::fclose(f);
+  if (!ok) {
+    std::remove(tmp.c_str());
+    throw Error(path + ": cannot write: " + std::strerror(saved));
   }
+  return tmp;
+}
+
+void rename_into_place(const std::string& tmp, const std::string& path) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int saved = errno;
     std::remove(tmp.c_str());
     throw Error(path + ": cannot rename into place: " + std::strerror(saved));
+  }
+}
+
+}  // namespace
+
+void write_file_atomic(const std::string& path, const std::string& contents) {
+  rename_into_place(write_temporary(path, contents), path);
+}
+
+AtomicFileSet::~AtomicFileSet() {
+  for (const Staged& s : staged_) std::remove(s.temporary.c_str());
+}
+
+void AtomicFileSet::add(const std::string& path, const std::string& contents) {
+  const std::string tmp = write_temporary(path, contents);
+  // A path added twice keeps its last contents (the temporary's name is the same).
+  if (std::none_of(staged_.begin(), staged_.end(), [&](const Staged& s) { return s.temporary == tmp; }))
+    staged_.push_back({tmp, path});
+}
+
+void AtomicFileSet::commit() {
+  std::vector<Staged> staged;
+  staged.swap(staged_);
+  for (std::size_t i = 0; i < staged.size(); ++i) {
+    try {
+      rename_into_place(staged[i].temporary, staged[i].path);
+    } catch (...) {
+      for (std::size_t j = i + 1; j < staged.size(); ++j) std::remove(staged[j].temporary.c_str());
+      throw;
+    }
   }
 }
 

@@ -13,6 +13,27 @@ namespace bevsim {
 // Creates missing parent folders. Throws bevsim::Error naming the path on failure.
 void write_file_atomic(const std::string& path, const std::string& contents);
 
+// Files that replace earlier ones together: `add` writes each one's temporary file at once (as
+// write_file_atomic does), and `commit` renames them all into place. A failure while adding (a
+// full disk, a folder where a file goes) throws and leaves every earlier file as it was, so a
+// folder of outputs never holds a mix of two runs; the renames of `commit` need no space. The
+// destructor removes the temporaries of a set that was never committed.
+class AtomicFileSet {
+ public:
+  AtomicFileSet() = default;
+  AtomicFileSet(const AtomicFileSet&) = delete;
+  AtomicFileSet& operator=(const AtomicFileSet&) = delete;
+  ~AtomicFileSet();
+  void add(const std::string& path, const std::string& contents);
+  void commit();
+
+ private:
+  struct Staged {
+    std::string temporary, path;
+  };
+  std::vector<Staged> staged_;
+};
+
 // The start of the temporary names that write_file_atomic uses for `path`: `<path>.tmp.`, to which
 // it adds its pid. A file name too long for that (names have at most 255 bytes) is cut, so that
 // every legal `path` can be written.

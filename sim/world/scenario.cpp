@@ -5,6 +5,7 @@
 #include <glob.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -371,6 +372,12 @@ std::vector<ScenarioCheck> read_checks(const Reader& parent) {
   return checks;
 }
 
+// What SUMO may write, as (the value as the user wrote it, the path SUMO opens); defined below.
+using WrittenFiles = std::vector<std::pair<std::string, std::string>>;
+WrittenFiles sumo_args_written(const Scenario& s);
+WrittenFiles additional_written(const Scenario& s);
+void check_written_spare(const WrittenFiles& written, const std::vector<NamedPath>& files);
+
 // SUMO's own outputs in sumo_args must not name a file of the scenario: SUMO would replace the
 // network, a routes file or this very YAML. Which options write files cannot be told from their
 // names (SUMO has synonyms such as --tripinfo and outputs such as --device.rerouting.output), so
@@ -389,9 +396,14 @@ void check_sumo_outputs(const Reader& r, const Scenario& s) {
   for (const std::string& f : s.routes) files.push_back({"a routes file", f});
   for (const std::string& f : s.additional) files.push_back({"an additional file", f});
   try {
-    check_sumo_values_spare(s, files);
+    check_written_spare(sumo_args_written(s), files);
   } catch (const Error& e) {
     r.fail(r.at("sumo_args"), "sumo_args", e.what());
+  }
+  try {
+    check_written_spare(additional_written(s), files);
+  } catch (const Error& e) {
+    r.fail(r.at("additional"), "additional", e.what());
   }
 }
 
@@ -511,9 +523,51 @@ std::string as_sumo_opens(const std::string& value) {
 
 }  // namespace
 
-void check_sumo_values_spare(const Scenario& s, const std::vector<NamedPath>& files) {
-  const std::vector<std::string> values = sumo_arg_values(s);
-  if (values.empty()) return;
+std::vector<AdditionalOutput> additional_outputs(const Scenario& s) {
+  std::vector<AdditionalOutput> out;
+  for (const std::string& additional : s.additional) {
+    std::error_code ec;
+    if (!fs::is_regular_file(additional, ec)) continue;  // SUMO reports a missing one
+    const std::string xml = read_file(additional);
+    const fs::path dir = fs::path(additional).parent_path();
+    // A scan for ` file="..."` (or '...') is enough: XML allows no other way to write an
+    // attribute, and SUMO's outputs there are all called `file`.
+    for (std::size_t at = xml.find("file"); at != std::string::npos; at = xml.find("file", at + 4)) {
+      if (at == 0 || !std::isspace(static_cast<unsigned char>(xml[at - 1]))) continue;
+      std::size_t q = at + 4;
+      while (q < xml.size() && std::isspace(static_cast<unsigned char>(xml[q]))) ++q;
+      if (q >= xml.size() || xml[q] != '=') continue;
+      ++q;
+      while (q < xml.size() && std::isspace(static_cast<unsigned char>(xml[q]))) ++q;
+      if (q >= xml.size() || (xml[q] != '"' && xml[q] != '\'')) continue;
+      const std::size_t end = xml.find(xml[q], q + 1);
+      if (end == std::string::npos) break;
+      const std::string value = xml.substr(q + 1, end - q - 1);
+      if (value.empty()) continue;
+      const fs::path written(as_sumo_opens(value));
+      out.push_back({value, additional, (written.is_absolute() ? written : dir / written).string()});
+    }
+  }
+  return out;
+}
+
+namespace {
+
+WrittenFiles sumo_args_written(const Scenario& s) {
+  WrittenFiles written;
+  for (const std::string& value : sumo_arg_values(s)) written.emplace_back("`" + value + "`", as_sumo_opens(value));
+  return written;
+}
+
+WrittenFiles additional_written(const Scenario& s) {
+  WrittenFiles written;
+  for (const AdditionalOutput& a : additional_outputs(s))
+    written.emplace_back("`file=\"" + a.value + "\"` in " + a.additional, a.path);
+  return written;
+}
+
+void check_written_spare(const WrittenFiles& written, const std::vector<NamedPath>& files) {
+  if (written.empty()) return;
   std::vector<std::pair<fs::path, const NamedPath*>> kept;
   std::error_code ec;
   for (const NamedPath& f : files) {
@@ -521,18 +575,24 @@ void check_sumo_values_spare(const Scenario& s, const std::vector<NamedPath>& fi
     fs::path canonical = fs::weakly_canonical(f.path, ec);
     if (!ec) kept.emplace_back(std::move(canonical), &f);
   }
-  for (const std::string& written : values) {
-    const std::string value = as_sumo_opens(written);
+  for (const auto& [shown, value] : written) {
     const fs::path canonical = fs::weakly_canonical(value, ec);
     if (ec) continue;
     // The same file by another name too: a hard link, or a path through a symbolic link.
     const bool exists = fs::exists(value, ec);
     for (const auto& [path, file] : kept)
       if (path == canonical || (exists && fs::equivalent(value, path, ec)))
-        throw Error("`" + written + "` is also " + file->what + " (" + file->path +
-                    "); SUMO could write over it (no value in sumo_args may name a file that bevsim reads or "
-                    "writes)");
+        throw Error(shown + " is also " + file->what + " (" + file->path +
+                    "); SUMO could write over it (no value in sumo_args, and no output of an additional file, may "
+                    "name a file that bevsim reads or writes)");
   }
+}
+
+}  // namespace
+
+void check_sumo_values_spare(const Scenario& s, const std::vector<NamedPath>& files) {
+  check_written_spare(sumo_args_written(s), files);
+  check_written_spare(additional_written(s), files);
 }
 
 std::vector<std::string> network_edge_ids(const std::string& network_path) {

@@ -76,8 +76,16 @@ struct Scenario {
 // of a comma-separated list): what SUMO may write to, since no list of SUMO's output options is
 // complete (synonyms, `--device.*.output`).
 std::vector<std::string> sumo_arg_values(const Scenario& s);
+// An output that an additional file asks SUMO to write (a detector's or edgeData's `file=`):
+// the value as written, the additional file that holds it, and the path SUMO opens (relative
+// values are from the additional file's folder).
+struct AdditionalOutput {
+  std::string value, additional, path;
+};
+std::vector<AdditionalOutput> additional_outputs(const Scenario& s);
 // Throws bevsim::Error "`<value>` is also <what> (<path>); ..." when a value of s.sumo_args names
-// one of `files` (compared as SUMO would resolve it, from the working folder).
+// one of `files` (compared as SUMO would resolve it, from the working folder), or an output of
+// an additional file does.
 void check_sumo_values_spare(const Scenario& s, const std::vector<NamedPath>& files);
 
 // The option name of a SUMO argument: "--x=v" and "--x" are both "--x".

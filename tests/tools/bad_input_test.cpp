@@ -1324,6 +1324,20 @@ std::vector<Case> cases() {
        2,
        {"sumo_args: `{dir}/s.yaml` is also the scenario file"},
        {{"s.yaml", scenario("name: s", "sumo_args: [--fcd-output={dir}/s.yaml]\n")}}},
+      {"AdditionalOutputIsTheScenarioItself",  // a detector's file= is SUMO's output too
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:7: additional: `file=\"s.yaml\"` in {dir}/add.xml is also the scenario file"},
+       {{"s.yaml", scenario("name: s", "additional: [add.xml]\n")},
+        {"add.xml", "<additional>\n  <edgeData id=\"d\" period=\"10\" file=\"s.yaml\"/>\n</additional>\n"}}},
+      {"AdditionalOutputIsTheNetworkFromAnotherFolder",
+       run + "{dir}/s.yaml",
+       2,
+       {"additional: `file=\"../net.xml\"` in {dir}/sub/add.xml is also the network ({dir}/net.xml)"},
+       {{"s.yaml", "name: s\nnetwork: net.xml\nroutes: [" + kTrips +
+                       "]\nduration_s: 2\nego:\n  id: ego\nadditional: [sub/add.xml]\n"},
+        {"sub/add.xml", "<additional><laneData id='l' file='../net.xml'/></additional>\n"}},
+       [](const std::string& dir) { fs::copy_file(substitute(kNet, dir), dir + "/net.xml"); }},
       // ---- found by the seventh hostile run (each fixed since) -----------------------------------
       {"EgoDepartSpeedNan",  // SUMO's own check lets it through, and its assertion aborts
        run + "{dir}/s.yaml",
@@ -1559,6 +1573,42 @@ std::vector<Case> cases() {
        2,
        {"{dir}/b.json: scenarios[0] (bad_ok seed 1): metrics.L2@full: -1.0 is a distance, so >= 0"},
        {{"b.json", results([](json& d) { d["scenarios"][0]["metrics"]["L2@full"] = -1.0; })}}},
+      {"MergeCollisionsContradictingCR",
+       "merge {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: scenarios[0] (bad_ok seed 1): metrics.collisions@full: 3.0 contradicts CR@full = 0.0"},
+       {{"b.json", results([](json& d) { d["scenarios"][0]["metrics"]["collisions@full"] = 3; })}}},
+      {"MergeSceneCRBetweenZeroAndOne",
+       "merge {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: scenarios[0] (bad_ok seed 1): metrics.CR@full: 0.5 for one scene, which is 0 or 1"},
+       {{"b.json", results([](json& d) { d["scenarios"][0]["metrics"]["CR@full"] = 0.5; })}}},
+      {"MergeOffRoadThatUnhappensLater",
+       "merge {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: scenarios[0] (bad_ok seed 1): metrics.ORda@full: 0.0 contradicts ORda@2s = 1.0"},
+       {{"b.json", results([](json& d) {
+          d["scenarios"][0]["metrics"]["ORda@2s"] = 1.0;
+          d["scenarios"][0]["metrics"]["ORda@full"] = 0.0;
+        })}}},
+      {"MergePlannerSharesNotAddingUp",
+       "merge {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: scenarios[0] (bad_ok seed 1): metrics.planner_*_share@full and policy_failure_share@full add "
+        "up to 1.5, not 1"},
+       {{"b.json", results([](json& d) {
+          json& m = d["scenarios"][0]["metrics"];
+          m["planner_ok_share@full"] = 0.9;
+          m["planner_soft_share@full"] = 0.6;
+          m["planner_stretched_share@full"] = 0.0;
+          m["planner_infeasible_share@full"] = 0.0;
+          m["policy_failure_share@full"] = 0.0;
+        })}}},
+      {"MergeCountNotWhole",
+       "merge {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: scenarios[0] (bad_ok seed 1): metrics.near_miss@full: 2.5 is a count, so a whole number"},
+       {{"b.json", results([](json& d) { d["scenarios"][0]["metrics"]["near_miss@full"] = 2.5; })}}},
       {"MergeKeyGivenTwice",
        "merge {dir}/b.json --out {dir}/m.json",
        2,
@@ -1569,6 +1619,25 @@ std::vector<Case> cases() {
        2,
        {"{dir}/b.json: scenarios[0]: name: 300 bytes, longer than 238"},
        {{"b.json", results([](json& d) { d["scenarios"][0]["name"] = std::string(300, 'n'); })}}},
+      {"LogsInfoFramesMissingInTheMiddle",  // t jumps by 10 s between two frames
+       "logs info {dir}/l.db",
+       2,
+       {"{dir}/l.db: corrupt log: run 1: frame 40 (t = 14", "s) is not one tick of 0.1 s after frame 39 (t = 3.9"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         exec_sql(dir + "/l.db", "UPDATE frame SET t = t + 10 WHERE idx >= 40");
+       }},
+      {"LogsInfoActorChangingItsKind",
+       "logs info {dir}/l.db",
+       2,
+       {"{dir}/l.db: corrupt log: run 1: actor '", "' changes its kind between frames"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         exec_sql(dir + "/l.db",
+                  "UPDATE actor_state SET kind = 1 WHERE frame_id = 5 AND actor_id <> (SELECT ego_id FROM scene LIMIT 1)");
+       }},
       {"LogsInfoNegativeLength",
        "logs info {dir}/l.db",
        2,

@@ -1,6 +1,8 @@
 // End to end through the CLI: `bevsim run` on the smoke suite, its outputs, its errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -53,7 +55,11 @@ TEST(CliRun, SmokeSuiteWithExpertIsDeterministicAndScoresZero) {
           "OR@full", "collisions@full", "red_light@full", "progress@full"})
       EXPECT_TRUE(m.contains(key)) << key;
     EXPECT_GE(zero_error_keys, 14);
-    EXPECT_NEAR(m["progress@full"].get<double>(), s["ego_distance_m"].get<double>(), 1.0)
+    // Progress is measured along the lane centrelines and the distance along the car's centre,
+    // which shifts sideways in a lane change and rides off the centreline through a turn: they
+    // agree to 1% (intersection: 131.3 against 132.4 m).
+    const double driven = s["ego_distance_m"].get<double>();
+    EXPECT_NEAR(m["progress@full"].get<double>(), driven, std::max(1.0, 0.01 * driven))
         << "progress along the reference equals the distance driven";
     EXPECT_EQ(s["counters"].value("policy_failures", 0.0), 0.0);
     EXPECT_EQ(s["counters"].value("planner_fallbacks", 0.0), 0.0);

@@ -446,6 +446,26 @@ TEST(Faults, RenderSigintStopsAtTheNextFrameAndLeavesNoScratch) {
         << entry.path() << ": the stopped render left its scratch folder";
 }
 
+// A run that cannot write one file of --out (here run.json, the last one it writes, is a folder)
+// exits 2 naming it and leaves the earlier run's files as they were: --out never holds the
+// trajectories and results of one run beside the run.json of another. (A full disk fails the
+// same way; the test cannot fill one.)
+TEST(Faults, RunThatCannotWriteAFileOfOutLeavesTheEarlierRunWhole) {
+  const std::string out = tmp("run-unwritable"), log = tmp("run-unwritable.log");
+  fs::remove_all(out);
+  const std::string suite = tmp("unwritable.yaml");
+  std::ofstream(suite) << "name: unwritable\nscenarios: [" << kRoot
+                       << "/scenarios/redlight_queue/redlight_queue.yaml]\nseeds: [1, 2]\nduration_s: 2\n";
+  ASSERT_EQ(run_bevsim("run " + suite + " --policy cv --out " + out, log + ".1"), 0) << read_file(log + ".1");
+  fs::remove(out + "/run.json");
+  fs::create_directory(out + "/run.json");
+  const auto before = folder_contents(out);
+  EXPECT_EQ(run_bevsim("run " + suite + " --policy expert --out " + out, log), 2) << read_file(log);
+  EXPECT_TRUE(log_has(log, out + "/run.json: cannot write: it is a folder")) << read_file(log);
+  EXPECT_EQ(folder_contents(out), before) << "the failed run replaced some of the earlier run's files";
+  EXPECT_EQ(leftovers(out), std::vector<std::string>{});
+}
+
 // A record whose append into --out fails (here a trigger of the log refuses new runs) exits 2
 // with SQLite's reason and takes its folder of part logs with it.
 TEST(Faults, RecordWhoseAppendFailsLeavesNoPartLogs) {

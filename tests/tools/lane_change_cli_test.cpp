@@ -4,16 +4,14 @@
 // 0.3 m in one tick. The same family with SUMO's instantaneous lane changes
 // (`--lanechange.duration 0` in a scenario's sumo_args) breaks that bound, so the check can fail.
 //
-// "Sideways" for the step from tick k-1 to tick k is the smaller of its parts perpendicular to
-// SUMO's heading (the mean over the tick) and perpendicular to the step before it; only steps
-// whose heading turns by less than 5 degrees count. An instantaneous lane change keeps the
-// heading and jumps a lane width, and is large in both. Neither part alone would do:
-//  - during a lane change SUMO reports the heading tilted by up to 7.5 degrees (15 degrees per
-//    second times the completion; the motion's own tilt at 29 m/s is 1.6 degrees), so the
-//    first part reaches 0.3 m on the highway;
-//  - steps right after a junction exit swing the centre (front bumper minus half the length
-//    along a heading that snaps from the junction's internal lane to the next lane), so the
-//    second part does; the steps of the exit itself turn by more than 5 degrees.
+// "Sideways" is measured on the front bumper, the point that SUMO moves along its lanes. The
+// logged centre trails it at half the length (sim/sumo/sumo_world.hpp), so the centre's own step
+// is along its heading by construction and an instantaneous lane change would show in it only
+// as a turn. The sideways part of the front's step from tick k-1 to tick k is its part
+// perpendicular to the front's step before it, counted where the steps before and after it
+// point the same way (they turn by less than 5 degrees): an instantaneous lane change jumps a
+// lane width between two parallel steps. The corners of SUMO's junction lanes, where the
+// front's path turns by up to 15 degrees in a tick and stays turned, are not lane changes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -34,7 +32,7 @@ const std::string kRoot = BEVSIM_SOURCE_DIR;
 const std::string kFamily = BEVSIM_FAMILY_SET;
 
 struct SidewaysSteps {
-  long steps = 0;         // ticks compared (heading change < 5 degrees)
+  long steps = 0;         // steps compared (between two parallel ones)
   long over = 0;          // of those, sideways by more than 0.3 m
   long lane_change = 0;   // of those, sideways by 2 cm to 0.3 m: a lane change under way
   double worst_m = 0.0;   // the largest sideways step
@@ -44,22 +42,22 @@ double sideways_m(const bevsim::Vec2& step, double heading) {
   return std::abs(-std::sin(heading) * step.x() + std::cos(heading) * step.y());
 }
 
+bevsim::Vec2 front_bumper(const bevsim::Actor& a) { return a.pose.position() + 0.5 * a.length * a.pose.heading(); }
+
 SidewaysSteps sideways_steps(const std::string& db) {
   SidewaysSteps out;
   const bevsim::LogReader log = bevsim::LogReader::open(db);
   for (const bevsim::SceneMeta& scene : log.scenes()) {
     const std::vector<bevsim::Frame> frames = log.read_scene_frames(scene.id);
-    for (std::size_t k = 1; k < frames.size(); ++k) {
-      const bevsim::Pose& a = frames[k - 1].ego.pose;
-      const bevsim::Pose& b = frames[k].ego.pose;
-      const double turn = bevsim::wrap_angle(b.yaw - a.yaw);
+    for (std::size_t k = 2; k + 1 < frames.size(); ++k) {
+      const bevsim::Vec2 before = front_bumper(frames[k - 1].ego) - front_bumper(frames[k - 2].ego);
+      const bevsim::Vec2 step = front_bumper(frames[k].ego) - front_bumper(frames[k - 1].ego);
+      const bevsim::Vec2 after = front_bumper(frames[k + 1].ego) - front_bumper(frames[k].ego);
+      if (before.norm() < 0.05 || after.norm() < 0.05) continue;
+      const double before_heading = std::atan2(before.y(), before.x());
+      const double turn = bevsim::wrap_angle(std::atan2(after.y(), after.x()) - before_heading);
       if (std::abs(turn) >= 5.0 * M_PI / 180.0) continue;
-      const bevsim::Vec2 step = b.position() - a.position();
-      double sideways = sideways_m(step, a.yaw + turn / 2);
-      if (k >= 2) {
-        const bevsim::Vec2 before = a.position() - frames[k - 2].ego.pose.position();
-        if (before.norm() > 0.05) sideways = std::min(sideways, sideways_m(step, std::atan2(before.y(), before.x())));
-      }
+      const double sideways = sideways_m(step, before_heading);
       ++out.steps;
       if (sideways > 0.3) ++out.over;
       if (sideways > 0.02 && sideways <= 0.3) ++out.lane_change;

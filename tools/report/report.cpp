@@ -253,13 +253,15 @@ ReportSummary write_report(const std::vector<std::string>& paths, const ReportOp
   for (std::size_t i = 0; i < prediction_inputs.size(); ++i)
     predictions.push_back(prediction_section(std::move(prediction_inputs[i]), i, notes));
 
-  // 5. The files, in one burst with SIGINT/SIGTERM held off: a stopped report leaves an earlier
-  // report in --out whole, or this one whole, never a mix of the two.
+  // 5. The files, in one burst with SIGINT/SIGTERM held off, all written before any is renamed
+  // into place: a stopped report, or one that cannot write a file (a full disk), leaves an
+  // earlier report in --out whole, or this one whole, never a mix of the two.
   const HeldSignals held;
   const PaperTable table = paper_table(inputs);
   const fs::path out(options.out_dir);
+  AtomicFileSet files;  // nothing replaces an earlier report's file until every file is written
   auto write = [&](const std::string& rel, const std::string& contents) {
-    write_file_atomic((out / rel).string(), contents);
+    files.add((out / rel).string(), contents);
     summary.files.push_back(rel);
   };
   for (const Plot& p : plots) write(p.file, p.png);
@@ -274,6 +276,7 @@ ReportSummary write_report(const std::vector<std::string>& paths, const ReportOp
   write("report.json", dump_json(report_json(inputs, predictions, table, notes)));
   write("report.md", markdown(inputs, predictions, table, plots, groups, notes));
   write("index.html", html(inputs, predictions, table, plots, groups, notes));
+  files.commit();
   summary.notes = notes;
   return summary;
 }
