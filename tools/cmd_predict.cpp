@@ -315,6 +315,12 @@ int predict(const PredictArgs& args) {
     }
   }
   std::fprintf(stderr, "\n");
+  // Nothing to show: an earlier prediction in --out stays as it was.
+  if (scenes.empty())
+    throw Error("predict: no scene in " + std::to_string(suite.items.size()) + " run(s)" +
+                (failed > 0 ? " (" + std::to_string(failed) + " failed)" : std::string()) +
+                "; a run needs K = " + std::to_string(K) + " frames of context and --horizon-s after them; " + args.out +
+                " is left as it was");
   nlohmann::json horizons = nlohmann::json::array();
   for (const double h : kPredictionHorizonsS)
     if (h <= args.horizon_s + 1e-9) horizons.push_back(h);

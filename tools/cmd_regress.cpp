@@ -84,8 +84,8 @@ int regress_command(const RegressArgs& args) {
   for (const NamedPath& output : run_output_files(args.out)) files.push_back(output);
   for (const NamedPath& output : trajectory_outputs(args.out, suite)) files.push_back(output);
   for (const NamedPath& input : suite_inputs(suite)) files.push_back(input);
-  check_distinct_files(files);
   if (args.policy.rfind("gpt:", 0) == 0) files.push_back({"the model", args.policy.substr(4)});
+  check_distinct_files(files);
   check_sumo_args_spare(suite, files);
   nlohmann::json baseline;
   if (args.update_baseline) {

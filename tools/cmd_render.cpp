@@ -32,6 +32,23 @@ int render(const RenderArgs& args) {
   namespace fs = std::filesystem;
   const Scenario scenario = load_scenario(args.scenario);
   const int seed = args.seed >= 0 ? args.seed : scenario.seed;
+  // Render replaces every frame_*.png of --out and <scenario>.mp4 there: none may be an input.
+  {
+    std::vector<NamedPath> inputs = {{"the scenario file", scenario.file}, {"the network", scenario.network}};
+    for (const std::string& f : scenario.routes) inputs.push_back({"a routes file", f});
+    for (const std::string& f : scenario.additional) inputs.push_back({"an additional file", f});
+    std::error_code same;
+    const fs::path out = fs::weakly_canonical(args.out, same);
+    for (const NamedPath& input : inputs) {
+      const fs::path in = fs::weakly_canonical(input.path, same);
+      if (same || in.parent_path() != out) continue;
+      const std::string name = in.filename().string();
+      const bool frame = name.rfind("frame_", 0) == 0 && in.extension() == ".png";
+      if (frame || name == scenario.name + ".mp4")
+        throw Error("--out: " + args.out + ": render replaces its frame_*.png and " + scenario.name + ".mp4, and " +
+                    input.what + " " + input.path + " is one of them; render into another folder");
+    }
+  }
   prepare_output_dir(args.out, "--out");
   std::error_code ec;
   // Frames and video are made in a scratch folder next to --out and replace an earlier render's

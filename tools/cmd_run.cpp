@@ -38,8 +38,8 @@ int run_command(const RunArgs& args) {
   files = run_output_files(args.out);
   for (const NamedPath& output : trajectory_outputs(args.out, suite)) files.push_back(output);
   for (const NamedPath& input : suite_inputs(suite)) files.push_back(input);
-  check_distinct_files(files);
   if (args.policy.rfind("gpt:", 0) == 0) files.push_back({"the model", args.policy.substr(4)});
+  check_distinct_files(files);
   check_sumo_args_spare(suite, files);
   check_suite_checks(suite);
   check_policy_options(args.policy, args.decide_every);

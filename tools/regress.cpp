@@ -75,6 +75,18 @@ bool higher_is_better_by_default(const std::string& key) {
          key.rfind("mean_speed_ratio", 0) == 0;
 }
 
+// Every key a result can hold: each metric at each horizon, @full and @avg.
+std::vector<std::string> all_metric_keys() {
+  std::vector<std::string> keys;
+  for (const MetricInfo& m : all_metrics()) {
+    if (m.kind != MetricKind::open_loop) keys.push_back(std::string(m.name) + "@full");
+    if (m.kind == MetricKind::extra) continue;
+    for (const double h : kHorizonsS) keys.push_back(metric_key(m.name, h));
+    if (m.kind == MetricKind::open_loop) keys.push_back(std::string(m.name) + "@avg");
+  }
+  return keys;
+}
+
 }  // namespace
 
 Tolerance ToleranceTable::for_metric(const std::string& key) const {
@@ -110,8 +122,19 @@ ToleranceTable load_tolerances(const std::string& path) {
     for (const auto& m : metrics) {
       const std::string name = m.first.Scalar();
       if (name.empty()) r.fail(m.first, "metrics", "an empty metric pattern");
-      table.rules.emplace_back(name,
-                               read_tolerance(YamlReader(path, m.second), "metrics." + name, table.default_tolerance));
+      const Tolerance t = read_tolerance(YamlReader(path, m.second), "metrics." + name, table.default_tolerance);
+      // Every metric has its own direction; `better:` may restate it, never turn it round (which
+      // would make a worse L2 or more collisions an improvement).
+      if (t.direction_given)
+        for (const std::string& key : all_metric_keys())
+          if (wildcard_match(name, key) && higher_is_better_by_default(key) != t.higher_is_better) {
+            const YamlReader rule(path, m.second);
+            rule.fail(rule.at("better"), "metrics." + name + ".better",
+                      std::string(t.higher_is_better ? "higher" : "lower") + " turns " + key + " round (it gets better as it " +
+                          (higher_is_better_by_default(key) ? "grows" : "shrinks") +
+                          "), so a worse value would pass as an improvement");
+          }
+      table.rules.emplace_back(name, t);
     }
   }
   return table;
@@ -172,6 +195,11 @@ void check_baseline(const ResultsDocument& baseline, const std::string& policy,
     if (s.status != "ok")
       throw Error(where + ": scenarios[" + std::to_string(i) + "] (" + scenario_key(s) +
                   "): status: the baseline holds a failed scenario; re-make the baseline");
+    // A run that ends ok is scored: an entry without metrics would gate nothing, and under
+    // --allow-new every metric of the run would pass as new.
+    if (s.metrics.empty())
+      throw Error(where + ": scenarios[" + std::to_string(i) + "] (" + scenario_key(s) +
+                  "): metrics: missing or empty, so the baseline gates nothing for it; re-make the baseline");
   }
 }
 

@@ -507,6 +507,18 @@ std::vector<Frame> LogReader::read_scene_frames(std::int64_t scene_id) const {
 }
 
 void LogReader::check_network(const SceneMeta& scene, const std::string& network_path) {
+  // The path comes from the log: a device, a FIFO or a file of many gigabytes would hang the
+  // read below or fill the memory.
+  constexpr std::uintmax_t kMaxNetworkBytes = std::uintmax_t{2} << 30;  // 2 GiB, far above any SUMO network
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(network_path, ec))
+    throw Error(network_path + ": " +
+                (std::filesystem::exists(network_path, ec) ? "not a regular file (a FIFO, device or folder)"
+                                                           : "no such file") +
+                "; scene " + std::to_string(scene.id) + " names it as its SUMO network (run.network_path)");
+  if (const std::uintmax_t size = std::filesystem::file_size(network_path, ec); !ec && size > kMaxNetworkBytes)
+    throw Error(network_path + ": " + std::to_string(size) + " bytes, more than the 2 GiB of any network bevsim reads; "
+                "scene " + std::to_string(scene.id) + " names it as its SUMO network (run.network_path)");
   const std::string hash = file_hash(network_path);
   if (hash != scene.network_hash)
     throw Error(network_path + ": network differs from the one scene " + std::to_string(scene.id) +

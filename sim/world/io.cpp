@@ -26,6 +26,18 @@ std::string atomic_temporary_prefix(const std::string& path) {
 
 namespace {
 
+// The file that writing `path` must replace: a symbolic link's target (so that the link stays
+// a link and its target gets the new contents), else `path` itself.
+std::string written_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_symlink(path, ec) && fs::exists(path, ec)) {
+    const fs::path real = fs::canonical(path, ec);
+    if (!ec) return real.string();
+  }
+  return path;
+}
+
 // Writes `contents` to `path`'s temporary file (flushed to disk) and returns its name.
 std::string write_temporary(const std::string& path, const std::string& contents) {
   namespace fs = std::filesystem;
@@ -66,7 +78,8 @@ void rename_into_place(const std::string& tmp, const std::string& path) {
 }  // namespace
 
 void write_file_atomic(const std::string& path, const std::string& contents) {
-  rename_into_place(write_temporary(path, contents), path);
+  const std::string file = written_file(path);
+  rename_into_place(write_temporary(file, contents), file);
 }
 
 AtomicFileSet::~AtomicFileSet() {
@@ -74,10 +87,11 @@ AtomicFileSet::~AtomicFileSet() {
 }
 
 void AtomicFileSet::add(const std::string& path, const std::string& contents) {
-  const std::string tmp = write_temporary(path, contents);
+  const std::string file = written_file(path);
+  const std::string tmp = write_temporary(file, contents);
   // A path added twice keeps its last contents (the temporary's name is the same).
   if (std::none_of(staged_.begin(), staged_.end(), [&](const Staged& s) { return s.temporary == tmp; }))
-    staged_.push_back({tmp, path});
+    staged_.push_back({tmp, file});
 }
 
 void AtomicFileSet::commit() {
@@ -181,6 +195,7 @@ void prepare_output_dir(const std::string& dir, const std::string& what) {
 void prepare_output_file(const std::string& path, const std::string& what) {
   namespace fs = std::filesystem;
   if (path.empty()) throw Error(what + ": the output file name is empty");
+  if (path.back() == '/') throw Error(what + ": " + path + ": ends with `/`, so it names a folder; give a file name");
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw Error(what + ": " + path + ": is a folder, not a file");
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))

@@ -10,6 +10,7 @@ namespace bevsim {
 
 // Writes `contents` to `path` atomically: a temporary file in the same folder, flushed, then
 // renamed over `path`. A reader sees the old file or the new one, never a half-written file.
+// A `path` that is a symbolic link keeps it: the link's target is the file replaced.
 // Creates missing parent folders. Throws bevsim::Error naming the path on failure.
 void write_file_atomic(const std::string& path, const std::string& contents);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <iterator>
 #include <limits>
 #include <set>
 
@@ -149,6 +150,16 @@ std::vector<RunEvent> events_from_json(const nlohmann::json& events) {
 
 ScenarioResult scenario_result_from_json(const nlohmann::json& j) {
   if (!j.is_object()) bad_field("(entry)", "an object", j);
+  // What to_json writes, and nothing else: a misspelt `metricz` would leave a baseline entry
+  // with nothing to compare.
+  static const char* const kFields[] = {"name",    "seed",     "policy", "status", "error",    "ticks",    "ego_distance_m",
+                                        "frames_hash", "metrics", "counters", "events", "checks", "ego_path",
+                                        "reference_path"};
+  for (const auto& item : j.items())
+    if (std::none_of(std::begin(kFields), std::end(kFields), [&](const char* f) { return item.key() == f; }))
+      throw Error(item.key() + ": unknown field of a scenario's result (its fields: name, seed, policy, status, "
+                  "error, ticks, ego_distance_m, frames_hash, metrics, counters, events, checks, ego_path, "
+                  "reference_path)");
   ScenarioResult r;
   r.name = string_field(j, "name", "", /*required=*/true);
   if (!j.contains("seed")) throw Error("seed: missing");
@@ -284,6 +295,12 @@ ResultsDocument results_from_json(const nlohmann::json& doc, const std::string& 
     }
     out.settings = doc.at("settings");
   }
+  for (const auto& item : doc.items())
+    if (item.key() != "format" && item.key() != "suite" && item.key() != "policy" && item.key() != "settings" &&
+        item.key() != "scenarios" && item.key() != "summary")
+      throw Error(where + ": " + item.key() +
+                  ": unknown field of a results document (its fields: format, suite, policy, settings, scenarios, "
+                  "summary)");
   if (doc.contains("summary") && !doc.at("summary").is_object())
     throw Error(where + ": summary: expected an object, got " + type_of(doc.at("summary")));
   const json& scenarios = doc.at("scenarios");

@@ -233,6 +233,9 @@ std::string input_file(const Reader& r, const YAML::Node& at, const std::string&
   if (entry.empty()) r.fail(at, field, "an empty file name");
   if (entry.find('\0') != std::string::npos) r.fail(at, field, "the file name holds a NUL byte");
   const std::string path = resolve(dir, entry);
+  // SUMO takes its file options as comma-separated lists: it would open other files.
+  if (path.find(',') != std::string::npos)
+    r.fail(at, field, "`" + entry + "` holds `,`, which SUMO reads as a list separator (give one file per entry)");
   std::error_code ec;
   if (!fs::exists(path, ec)) r.fail(at, field, "file not found: " + path);
   if (!fs::is_regular_file(path, ec)) r.fail(at, field, "not a file: " + path);

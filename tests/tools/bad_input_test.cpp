@@ -1543,6 +1543,77 @@ std::vector<Case> cases() {
          write_log(dir + "/l.db");
          exec_sql(dir + "/l.db", "INSERT INTO signal_state(frame_id, lane_id, state) VALUES (1, 'nosuch', 0)");
        }},
+      // ---- found by the ninth hostile run (each fixed since) -------------------------------------
+      {"EvalOpenNetworkOfTheLogIsADevice",  // read whole, /dev/zero filled the memory
+       "eval-open --data {dir}/l.db --out {dir}/e --context 2 --split all",
+       2,
+       {"network /dev/zero: /dev/zero: not a regular file (a FIFO, device or folder); scene 1 names it as its SUMO "
+        "network (run.network_path)"},
+       {},
+       [](const std::string& dir) {
+         write_log(dir + "/l.db");
+         exec_sql(dir + "/l.db", "UPDATE run SET network_path = '/dev/zero'");
+       }},
+      {"RegressJunitIsTheModel",
+       "regress {fx}/suite.yaml --policy gpt:{dir}/m.pt --out {dir}/out --baseline {dir}/b.json --junit {dir}/m.pt",
+       2,
+       {"--junit: {dir}/m.pt is also the model ({dir}/m.pt)"},
+       {},
+       [](const std::string& dir) { fs::copy_file(substitute("{root}/agent/models/bevgpt-small.pt", dir), dir + "/m.pt"); }},
+      {"RunOutputIsTheModel",
+       "run --out {dir}/o {fx}/scenario.yaml --policy gpt:{dir}/o/results.json",
+       2,
+       {"--out's results.json: {dir}/o/results.json is also the model ({dir}/o/results.json)"},
+       {},
+       [](const std::string& dir) {
+         fs::create_directories(dir + "/o");
+         fs::copy_file(substitute("{root}/agent/models/bevgpt-small.pt", dir), dir + "/o/results.json");
+       }},
+      {"RenderOverItsOwnScenario",  // the scenario file is the video render would write
+       "render {dir}/o/vid.mp4 --out {dir}/o --video --every 10",
+       2,
+       {"--out: {dir}/o: render replaces its frame_*.png and vid.mp4, and the scenario file {dir}/o/vid.mp4 is one of "
+        "them"},
+       {{"o/vid.mp4", scenario("name: vid")}}},
+      {"PredictWithNoScene",  // 0.3 s is shorter than K frames and the horizon: it used to empty --out
+       "predict {fx}/scenario.yaml --model {root}/agent/models/bevgpt-small.pt --out {dir}/p --horizon-s 0.5 "
+       "--duration 0.3",
+       2,
+       {"predict: no scene in 1 run(s); a run needs K = ", "{dir}/p is left as it was"}},
+      {"ToleranceWildcardTurnsAMetricRound",  // "*" matched L2, and a worse L2 passed as an improvement
+       regress + "--baseline {fx}/results.json --tolerance {dir}/t.yaml",
+       2,
+       {"{dir}/t.yaml:2: metrics.*.better: higher turns L2@full round (it gets better as it shrinks)"},
+       {{"t.yaml", "metrics:\n  \"*\": {better: higher}\n"}}},
+      {"RegressBaselineWithAMisspeltField",  // `metricz`: the entry had nothing to compare
+       regress + "--baseline {dir}/b.json --allow-new",
+       2,
+       {"{dir}/b.json: scenarios[0]: metricz: unknown field of a scenario's result"},
+       {{"b.json", results([](json& d) {
+          json& s0 = d["scenarios"][0];
+          s0["metricz"] = s0["metrics"];
+          s0.erase("metrics");
+        })}}},
+      {"RegressBaselineOkScenarioWithoutMetrics",
+       regress + "--baseline {dir}/b.json --allow-new",
+       2,
+       {"{dir}/b.json: scenarios[0] (bad_ok seed=1): metrics: missing or empty, so the baseline gates nothing for it"},
+       {{"b.json", results([](json& d) { d["scenarios"][0]["metrics"] = json::object(); })}}},
+      {"MergeUnknownTopLevelField",
+       "merge {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json: zzz: unknown field of a results document"},
+       {{"b.json", results([](json& d) { d["zzz"] = 1; })}}},
+      {"RoutesFileWithACommaInItsName",  // SUMO split it and loaded a.xml and b.xml instead
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:3: routes: `a.xml,b.xml` holds `,`, which SUMO reads as a list separator"},
+       {{"s.yaml", "name: s\nnetwork: " + kNet + "\nroutes: [\"a.xml,b.xml\"]\nduration_s: 2\nego: {id: ego}\n"},
+        {"a.xml,b.xml", "<routes/>\n"}}},
+      {"JunitEndingInASlash",  // it made the folder, ran the suite, then could not write "a folder"
+       regress + "--baseline {fx}/results.json --junit {dir}/j/",
+       2,
+       {"--junit: {dir}/j/: ends with `/`, so it names a folder; give a file name"}},
       {"RecordResumeOfARunWithoutItsSettings",  // the log's meta rows of the run are gone
        "record {dir}/s.yaml --out {dir}/l.db --resume",
        2,

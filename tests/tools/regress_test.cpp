@@ -57,7 +57,7 @@ TEST(Regress, WithinToleranceExitsZeroAndBetterIsAnImprovement) {
 }
 
 TEST(Regress, NewMissingAndFailedScenarios) {
-  const auto base = doc({scenario("a", 1, {}), scenario("b", 1, {})});
+  const auto base = doc({scenario("a", 1, {{"L2@full", 1.0}}), scenario("b", 1, {{"L2@full", 1.0}})});
   const auto cur = doc({scenario("a", 1, {}, "failed"), scenario("c", 1, {})});
   const Comparison c = compare_results(base, cur, ToleranceTable{});
   EXPECT_EQ(c.failed_scenarios.size(), 1u);
@@ -204,9 +204,13 @@ TEST(Regress, ToleranceFileRulesAndErrors) {
   ASSERT_EQ(fell.regressions.size(), 1u);
   EXPECT_EQ(fell.regressions[0].metric, "progress@full");
   EXPECT_TRUE(fell.improvements.empty());
-  // A rule's own `better:` wins.
-  std::ofstream(dir + "/own.yaml") << "metrics:\n  \"progress@*\": {better: lower}\n";
-  EXPECT_FALSE(load_tolerances(dir + "/own.yaml").for_metric("progress@full").higher_is_better);
+  // A rule's `better:` may restate a metric's direction, never turn it round.
+  std::ofstream(dir + "/own.yaml") << "metrics:\n  \"progress@*\": {better: higher}\n";
+  EXPECT_TRUE(load_tolerances(dir + "/own.yaml").for_metric("progress@full").higher_is_better);
+  std::ofstream(dir + "/round.yaml") << "metrics:\n  \"progress@*\": {better: lower}\n";
+  EXPECT_NE(error_of([&] { load_tolerances(dir + "/round.yaml"); })
+                .find("metrics.progress@*.better: lower turns progress@full round (it gets better as it grows)"),
+            std::string::npos);
   // A rule that matches no metric of the comparison is noted (a typo in a pattern).
   std::ofstream(dir + "/typo.yaml") << "metrics:\n  \"CR @*\": {abs: 0}\n";
   EXPECT_EQ(compare_results(base, cur, load_tolerances(dir + "/typo.yaml")).unused_rules,

@@ -2,10 +2,15 @@
 // and the road map.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
+#include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
 #include "sim/world/world.hpp"
+#include "tests/support/test_tmp.hpp"
 
 namespace bevsim {
 namespace {
@@ -77,4 +82,56 @@ TEST(RoadMap, FinalizeBuildsBoundariesAndIndex) {
 }
 
 }  // namespace
+// ---- atomic writes ----------------------------------------------------------------------------
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const std::filesystem::path dir = bevsim::test::test_tmp_dir("world") / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::vector<std::string> names_in(const std::filesystem::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(WriteFileAtomic, ThroughASymbolicLinkKeepsTheLinkAndReplacesItsTarget) {
+  const auto dir = fresh_dir("symlink");
+  std::filesystem::create_directories(dir / "shared");
+  write_file_atomic((dir / "shared" / "real.json").string(), "old");
+  std::filesystem::create_symlink(dir / "shared" / "real.json", dir / "link.json");
+  write_file_atomic((dir / "link.json").string(), "new");
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.json"));
+  EXPECT_EQ(read_file((dir / "shared" / "real.json").string()), "new");
+}
+
+TEST(AtomicFileSet, AFailedAddLeavesEveryEarlierFileAsItWasAndNoTemporary) {
+  const auto dir = fresh_dir("set-fails");
+  write_file_atomic((dir / "a.json").string(), "a1");
+  std::filesystem::create_directory(dir / "b.json");  // a folder where the set writes a file
+  {
+    AtomicFileSet files;
+    files.add((dir / "a.json").string(), "a2");
+    EXPECT_THROW(files.add((dir / "b.json").string(), "b2"), Error);
+  }
+  EXPECT_EQ(read_file((dir / "a.json").string()), "a1");
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"a.json", "b.json"}));
+}
+
+TEST(AtomicFileSet, CommitReplacesEveryFile) {
+  const auto dir = fresh_dir("set-commits");
+  write_file_atomic((dir / "a.json").string(), "a1");
+  AtomicFileSet files;
+  files.add((dir / "a.json").string(), "a2");
+  files.add((dir / "sub" / "b.json").string(), "b2");
+  EXPECT_EQ(read_file((dir / "a.json").string()), "a1") << "nothing replaced before the commit";
+  files.commit();
+  EXPECT_EQ(read_file((dir / "a.json").string()), "a2");
+  EXPECT_EQ(read_file((dir / "sub" / "b.json").string()), "b2");
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"a.json", "sub"}));
+}
+
 }  // namespace bevsim
