@@ -159,8 +159,9 @@ const char* const kGateRules =
     "     baseline metric missing from the results, or a scenario or metric the baseline lacks\n"
     "     (new; --allow-new lists them without failing)\n"
     "  2  an error: a scenario failed, or the baseline cannot gate this run (unreadable, no or\n"
-    "     another `format`, another policy or suite, no scenarios, a non-numeric metric, a failed\n"
-    "     scenario in it); bad options or input files\n"
+    "     another `format`, another policy or suite, no scenarios, a non-numeric or contradictory\n"
+    "     metric, an unknown field, an entry without metrics, a failed scenario in it); bad options\n"
+    "     or input files\n"
     "With --shard i/n only the baseline's scenarios of that slice are expected.";
 
 const CommandRegistration regress_registration(

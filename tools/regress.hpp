@@ -19,8 +19,9 @@ struct Tolerance {
 };
 
 // Per-metric tolerances. Patterns are metric keys with `*` wildcards (`CR@*`, `L2@full`); the
-// first matching rule wins, else `default_tolerance`. `progress` and `min_ttc` are
-// higher-is-better unless a rule says otherwise.
+// first matching rule wins, else `default_tolerance`. Every metric has its own direction
+// (`progress`, `min_ttc`, `planner_ok_share` and `mean_speed_ratio` get better as they grow); a
+// rule's `better:` may restate it, and load_tolerances refuses one that turns it round.
 struct ToleranceTable {
   Tolerance default_tolerance{0.05, 0.05, false, false};
   std::vector<std::pair<std::string, Tolerance>> rules;
@@ -38,7 +39,8 @@ ToleranceTable load_tolerances(const std::string& path);
 // The gate's rules (also in README.md and `bevsim regress --help`):
 //   error, exit 2 (the comparison cannot be trusted): the baseline is unreadable, not a results
 //     document, has no `format` or another one, another `policy` or `suite` than the run, no
-//     scenarios, a malformed entry (a metric that is not a number, ...), a failed scenario; or a
+//     scenarios, a malformed entry (a metric that is not a number, an unknown field, metrics
+//     that contradict each other, ...), a failed scenario or one without metrics; or a
 //     scenario of the run failed.
 //   finding, exit 1: a metric worse than its tolerance; a failed behaviour check of the run (a
 //     scenario's `checks:`, whatever the baseline says); a baseline scenario missing from the run;
