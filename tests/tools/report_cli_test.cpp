@@ -57,4 +57,23 @@ TEST(ReportCli, BadInputExitsTwoNamingTheFile) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A trajectory whose scenario_file names another scenario is not drawn on that one's roads
+// (found by the ninth hostile run: the picture showed highway's map under a redlight_queue run).
+TEST(ReportCli, ATrajectoryNamingAnotherScenarioGetsNoMap) {
+  const std::string run = tmp("other-map"), out = tmp("other-map-report");
+  ASSERT_EQ(run_bevsim("run " + kRoot + "/scenarios/redlight_queue/redlight_queue.yaml --policy cv --duration 2 --out " + run,
+                       run + ".log"),
+            0)
+      << bevsim::read_file(run + ".log");
+  const std::string trajectory = run + "/trajectories/redlight_queue-s1.json";
+  std::string text = bevsim::read_file(trajectory);
+  const std::string own = kRoot + "/scenarios/redlight_queue/redlight_queue.yaml";
+  ASSERT_NE(text.find(own), std::string::npos) << text.substr(0, 300);
+  text.replace(text.find(own), own.size(), kRoot + "/scenarios/highway/highway.yaml");
+  bevsim::write_file_atomic(trajectory, text);
+  ASSERT_EQ(run_bevsim("report " + run + "/results.json --out " + out, out + ".log"), 0) << bevsim::read_file(out + ".log");
+  const std::string md = bevsim::read_file(out + "/report.md");
+  EXPECT_NE(md.find("highway/highway.yaml is scenario `highway`, not `redlight_queue`"), std::string::npos) << md;
+}
+
 }  // namespace

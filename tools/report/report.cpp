@@ -182,7 +182,7 @@ ReportSummary write_report(const std::vector<std::string>& paths, const ReportOp
   // 3. Scenario pictures. Each distinct scenario file is opened in SUMO once for its road map
   // (the map does not depend on the seed); one SumoWorld at a time, as libsumo requires.
   std::map<std::string, std::optional<RoadMap>> maps;
-  std::map<std::string, std::string> map_notes;
+  std::map<std::string, std::string> map_notes, scenario_names;
   for (ScenarioGroup& g : groups) {
     std::vector<PictureTrace> traces;
     std::string scenario_file;
@@ -206,7 +206,9 @@ ReportSummary write_report(const std::vector<std::string>& paths, const ReportOp
         } else {
           try {
             // The network alone: the scenario's sumo_args (outputs, ports) play no part in a map.
-            maps[scenario_file] = load_road_map(load_scenario(scenario_file).network);
+            const Scenario scenario = load_scenario(scenario_file);
+            scenario_names[scenario_file] = scenario.name;
+            maps[scenario_file] = load_road_map(scenario.network);
           } catch (const Error& e) {
             maps[scenario_file] = std::nullopt;
             map_notes[scenario_file] = std::string("map unavailable: ") + e.what();
@@ -214,8 +216,16 @@ ReportSummary write_report(const std::vector<std::string>& paths, const ReportOp
         }
         if (!maps[scenario_file]) notes.push_back(g.name + ": " + map_notes[scenario_file]);
       }
-      if (maps[scenario_file]) map = &*maps[scenario_file];
-      else g.map_note = map_notes[scenario_file];
+      if (maps[scenario_file] && scenario_names[scenario_file] != g.name) {
+        // A trajectory that names another scenario's file would be drawn on the wrong roads.
+        g.map_note = "map unavailable: the trajectory's scenario_file " + scenario_file + " is scenario `" +
+                     scenario_names[scenario_file] + "`, not `" + g.name + "`";
+        notes.push_back(g.name + ": " + g.map_note);
+      } else if (maps[scenario_file]) {
+        map = &*maps[scenario_file];
+      } else {
+        g.map_note = map_notes[scenario_file];
+      }
     }
     const ScenarioPicture picture = scenario_picture(g.name + ", seed " + std::to_string(g.seed), traces, map,
                                                      g.map_note, options.picture_px);
