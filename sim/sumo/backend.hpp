@@ -415,31 +415,29 @@ class Backend final : public SumoBackend {
     const libsumo::TraCIPosition p = sumo_api::Vehicle::getPosition(known.id);
     a.speed = sumo_api::Vehicle::getSpeed(known.id);
     const bool placed = (options_.ego_mode == EgoMode::external && known.id == scenario_.ego.id) ||
-                        replayed_.count(known.id) > 0;
+                        (!replayed_.empty() && replayed_.count(known.id) > 0);
+    const bool seen = !placed && known.pose_tick >= 0;  // SUMO drives it, and a snapshot saw it
+    if (seen && known.pose_tick == ticks_) {  // a second snapshot of the same tick
+      a.pose = known.pose;
+      a.accel = known.accel;
+      return a;
+    }
+    const std::optional<Pose> followed =
+        seen ? centre_trailing_front(known.pose, Vec2(p.x, p.y),
+                                     std::max(known.speed, a.speed) * scenario_.step_length_s *
+                                         static_cast<double>(ticks_ - known.pose_tick),
+                                     known.length)
+             : std::nullopt;
+    a.pose = followed ? *followed : pose_from_sumo(p.x, p.y, sumo_api::Vehicle::getAngle(known.id), known.length);
     // SUMO's acceleration of a car it drives is its speed's change over the tick, computed the
     // same way (checked equal to the bit on 110,474 recorded steps), so only a car seen for the
     // first time, or placed, asks SUMO for it: one getter less per car and tick.
-    if (!placed && known.pose_tick >= 0 && known.pose_tick == ticks_ - 1)
-      a.accel = (a.speed - known.speed) / scenario_.step_length_s;
-    else if (!placed && known.pose_tick == ticks_)
-      a.accel = known.accel;
-    else
-      a.accel = sumo_api::Vehicle::getAcceleration(known.id);
-    std::optional<Pose> followed;
-    if (!placed && known.pose_tick == ticks_) {
-      followed = known.pose;  // a second snapshot of the same tick
-    } else if (!placed && known.pose_tick >= 0) {
-      const double lane_travel = std::max(known.speed, a.speed) * scenario_.step_length_s *
-                                 static_cast<double>(ticks_ - known.pose_tick);
-      followed = centre_trailing_front(known.pose, Vec2(p.x, p.y), lane_travel, known.length);
-    }
-    a.pose = followed ? *followed : pose_from_sumo(p.x, p.y, sumo_api::Vehicle::getAngle(known.id), known.length);
-    if (known.pose_tick != ticks_) {
-      known.pose = a.pose;
-      known.speed = a.speed;
-      known.accel = a.accel;
-      known.pose_tick = ticks_;
-    }
+    a.accel = seen && known.pose_tick == ticks_ - 1 ? (a.speed - known.speed) / scenario_.step_length_s
+                                                    : sumo_api::Vehicle::getAcceleration(known.id);
+    known.pose = a.pose;
+    known.speed = a.speed;
+    known.accel = a.accel;
+    known.pose_tick = ticks_;
     return a;
   }
 
