@@ -7,7 +7,8 @@
 add_library(bevsim_agent INTERFACE)
 
 add_library(bevsim_agent_plain STATIC
-  baselines.cpp idm_policy.cpp dataset.cpp gpt_config.cpp checkpoint.cpp prediction.cpp)
+  baselines.cpp idm_policy.cpp dataset.cpp gpt_config.cpp checkpoint.cpp prediction.cpp
+  model_input.cpp)
 target_link_libraries(bevsim_agent_plain PUBLIC bevsim_sim
   PRIVATE bevsim_options yaml-cpp nlohmann_json::nlohmann_json)
 target_link_libraries(bevsim_agent INTERFACE bevsim_agent_plain)

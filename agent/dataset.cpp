@@ -122,6 +122,7 @@ struct Dataset::Impl {
   std::vector<SampleRef> train;
   std::vector<SampleRef> val;
   std::vector<BevRasterizer> rasterizers;  // by network index
+  std::vector<RouteChannel> routes;        // by scene index, with config.route_channel
 };
 
 Dataset::Dataset(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -225,6 +226,22 @@ Dataset Dataset::open(const std::vector<std::string>& log_paths, const DatasetCo
                     lane + "', which is not a lane of its network " + impl->network_paths[use->second.first]);
     }
   for (const RoadMap& map : maps) impl->rasterizers.emplace_back(map, bev);
+  if (config.route_channel) {
+    impl->routes.resize(impl->scenes.size());
+    for (std::size_t i = 0; i < impl->scenes.size(); ++i) {
+      const DatasetScene& scene = impl->scenes[i];
+      const std::string label = scene_label(log_paths[scene.log], scene.meta);
+      if (scene.meta.route.empty())
+        throw Error(label + ": the scene has no route, which the model's route channel needs (the log was recorded "
+                            "before bevsim stored routes); record it again, or train without the route channel "
+                            "(route_channel: 0 in a model config)");
+      try {
+        impl->routes[i] = RouteChannel(maps[scene.network], scene.meta.route);
+      } catch (const Error& e) {
+        throw Error(label + ": corrupt log: " + e.what());
+      }
+    }
+  }
   return Dataset(std::move(impl));
 }
 
@@ -238,11 +255,15 @@ const std::vector<SampleRef>& Dataset::samples(Split split) const {
 const BevRasterizer& Dataset::rasterizer(std::size_t network) const {
   return impl_->rasterizers.at(network);
 }
+const RouteChannel& Dataset::route(std::size_t scene) const {
+  static const RouteChannel none;
+  return impl_->config.route_channel ? impl_->routes.at(scene) : none;
+}
 
 // ---- samples ----
 
 void make_gpt_sample(const std::vector<Frame>& window, int context_steps, BevRasterizer& raster,
-                     GptSample& out) {
+                     GptSample& out, const RouteChannel* route) {
   const std::size_t k_steps = static_cast<std::size_t>(context_steps);
   if (context_steps < 1 || window.size() != k_steps + kFutureFrames)
     throw Error("make_gpt_sample: a window of " + std::to_string(window.size()) +
@@ -250,7 +271,9 @@ void make_gpt_sample(const std::vector<Frame>& window, int context_steps, BevRas
   const BevConfig& cfg = raster.config();
   const std::size_t plane = static_cast<std::size_t>(cfg.height_px) * cfg.width_px;
   const std::size_t bev_floats = Bev::kChannels * plane;
-  out.bev.resize(k_steps * bev_floats);
+  const int input_channels = Bev::kChannels + (route ? 1 : 0);
+  const std::size_t input_floats = static_cast<std::size_t>(input_channels) * plane;
+  out.bev.resize(k_steps * input_floats);
   out.next_bev.resize(k_steps * bev_floats);
   out.next_env.resize(k_steps * plane);
   out.motion.resize(k_steps * kGptMotionDim);
@@ -262,14 +285,24 @@ void make_gpt_sample(const std::vector<Frame>& window, int context_steps, BevRas
   // ch0 is exactly env(pose) (tests/agent/dataset_test.cpp checks it against env()).
   // One raster of scratch per thread: a fresh 600 kB buffer per sample would be a fresh mapping
   // (page faults) on every call.
+  // The inputs are drawn in place; frame K (only a target) into the scratch raster.
   thread_local Bev scratch;
+  static const RouteChannel no_route;
+  std::size_t step = 0;  // the ego's route step, followed from the window's first frame
   for (std::size_t r = 0; r <= k_steps; ++r) {
     const Frame& frame = window[r];
-    raster.full(frame, frame.ego.pose, scratch);
-    if (r < k_steps) copy_floats(scratch.data.data(), bev_floats, out.bev, r * bev_floats);
+    const float* drawn;
+    if (r < k_steps) {
+      float* input = out.bev.data() + r * input_floats;
+      draw_model_input(raster, route ? *route : no_route, step, frame, input_channels, input);
+      drawn = input;
+    } else {
+      raster.full(frame, frame.ego.pose, scratch);
+      drawn = scratch.data.data();
+    }
     if (r >= 1) {
-      copy_floats(scratch.data.data(), bev_floats, out.next_bev, (r - 1) * bev_floats);
-      copy_floats(scratch.channel(Bev::kRoad), plane, out.next_env, (r - 1) * plane);
+      copy_floats(drawn, bev_floats, out.next_bev, (r - 1) * bev_floats);
+      copy_floats(drawn, plane, out.next_env, (r - 1) * plane);
     }
   }
 
@@ -334,7 +367,8 @@ void SampleBuilder::build(const SampleRef& ref, GptSample& out) {
   std::optional<BevRasterizer>& raster = rasterizers_[scene.network];
   if (!raster) raster.emplace(dataset_->rasterizer(scene.network));  // shares the prepared map
   try {
-    make_gpt_sample(window_, dataset_->config().context_steps, *raster, out);
+    make_gpt_sample(window_, dataset_->config().context_steps, *raster, out,
+                    dataset_->config().route_channel ? &dataset_->route(ref.scene) : nullptr);
   } catch (const Error& e) {
     throw Error(scene_label(dataset_->log_paths()[scene.log], scene.meta) + ": end frame " +
                 std::to_string(ref.end) + ": " + e.what());

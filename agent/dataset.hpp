@@ -3,7 +3,10 @@
 // A sample ends at frame t of a scene (an index into the scene's frames) and covers the K frames
 // j = t-K+1 .. t (step k = j - (t-K+1) in 0..K-1). For each of them it holds, in the layout of
 // agent/gpt.hpp's GptSample:
-//   bev[k]       the full BEV of frame j at the ego pose of j            (3, H, W) in [0,1]
+//   bev[k]       the model's input of frame j at the ego pose of j       (C, H, W) in [0,1]:
+//                the full BEV (3 channels), then with route_channel the route channel
+//                (agent/model_input.hpp: the scene's route from the ego's step at j, the step
+//                followed from the window's first frame on)
 //   motion[k]    the ego motion over [j, j+1]: the ego pose of j+1 in the ego frame of j
 //                (dx m, dy m, dyaw rad wrapped) and the ego speed at j+1 (m/s)      (4)
 //   waypoints[k] the ego centres at j+1 .. j+40 in the ego frame of j (m)         (40, 2)
@@ -40,6 +43,7 @@
 #include <vector>
 
 #include "agent/gpt.hpp"
+#include "agent/model_input.hpp"
 #include "sim/bev/rasterizer.hpp"
 #include "sim/log/log.hpp"
 #include "sim/world/world.hpp"
@@ -69,6 +73,9 @@ struct DatasetConfig {
   std::uint64_t split_seed = 0;  // picks another hash split of the same scenes
   std::vector<std::string> val_families;  // scenario families (scenario_family) held out
                                           // entirely: all their scenes are in val
+  // Samples carry the route channel (GptConfig::route_channel): every scene needs its route
+  // (SceneMeta::route); a log recorded before routes were stored is refused.
+  bool route_channel = false;
 
   // Throws bevsim::Error naming the first bad field ("DatasetConfig.stride: ...").
   void validate() const;
@@ -79,6 +86,7 @@ inline DatasetConfig dataset_config_for(const GptConfig& model) {
   DatasetConfig config;
   config.context_steps = model.context_steps;
   config.bev_size = model.bev_size;
+  config.route_channel = model.route_channel != 0;
   return config;
 }
 
@@ -137,6 +145,9 @@ class Dataset {
   // The rasterizer of network `network` (index into network_paths()), configured by
   // bev_config_for_size(config().bev_size). Each thread copies it (copies share the prepared map).
   const BevRasterizer& rasterizer(std::size_t network) const;
+  // The route of scene `scene` (index into scenes()) prepared for drawing; empty without
+  // config().route_channel.
+  const RouteChannel& route(std::size_t scene) const;
 
  private:
   struct Impl;
@@ -145,11 +156,12 @@ class Dataset {
 };
 
 // The pure part of a sample: `window` holds frames t-K+1 .. t+40 of one scene (K + 40 frames,
-// each with the scene's ego as `ego`), and `raster` renders them. Fills `out` (resized; its
-// allocations are reused) as described in the header comment. Throws bevsim::Error when the
-// window has another length or a frame cannot be rasterized (non-finite pose).
+// each with the scene's ego as `ego`), and `raster` renders them; with `route` (not null) the
+// input has the route channel. Fills `out` (resized; its allocations are reused) as described
+// in the header comment. Throws bevsim::Error when the window has another length or a frame
+// cannot be rasterized (non-finite pose).
 void make_gpt_sample(const std::vector<Frame>& window, int context_steps, BevRasterizer& raster,
-                     GptSample& out);
+                     GptSample& out, const RouteChannel* route = nullptr);
 
 // Builds samples of one Dataset. Holds its own LogReaders (opened on first use) and its own
 // copies of the rasterizers, so each thread needs one. The Dataset must outlive it.

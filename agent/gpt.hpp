@@ -43,6 +43,9 @@ constexpr int kGptDynChannels = 2;  // actors, signals: the part of the BEV the 
 //
 // Presets (the BEV raster always covers 112 m, ego at (0.25 W, 0.5 H); its size sets the pixel size):
 //   tiny  : 64x64 BEV (1.75 m/px), 2 layers, 2 heads, 64 wide, K = 8. For tests.
+//   tiny and small read the route channel (route_channel: 1, 4 input channels); `paper` and
+//   checkpoints made before the route channel read the paper's 3 (set route_channel: 0 in a
+//   model config for a 3-channel tiny or small).
 //   small : 224x224 BEV (the DESIGN default, 112 m), 4 layers, 8 heads, 192 wide, MLP 768,
 //           K = 8, batch 4 (about 4.5M parameters; an 18 MB weights-only export). The CPU default: a patch-4 stem plus 3 stride-2 convs (224 -> 56 -> 7) keeps
 //           a decision with the KV cache well under 5 ms on one thread, and a training step on two
@@ -59,6 +62,10 @@ struct GptConfig {
   // speed of the last motion token, straight ahead), which keeps short horizons accurate from the
   // first steps of training; 0: it predicts the waypoints directly (checkpoints that predate it).
   int cv_prior = 1;
+  // 1: the input has a fourth channel after the BEV's three, the ego's route from where it is on
+  // (agent/model_input.hpp); 0: the paper's three channels (checkpoints that predate it, and the
+  // `paper` preset).
+  int route_channel = 1;
   double bev_m_per_px = 1.75;  // m/px, = 112 m / bev_size; not used by the network, tells the rasterizer what to make
 
   // BEV encoder (and, mirrored, the prediction decoder). A stem conv with kernel = stride = patch
@@ -105,7 +112,9 @@ struct GptConfig {
   std::optional<std::string> architecture_mismatch(const GptConfig& other) const;
 
   int tokens() const { return 2 * context_steps; }
-  std::size_t bev_floats() const;  // 3 * H * W
+  std::size_t bev_floats() const;  // 3 * H * W: the BEV raster
+  int input_channels() const { return kGptBevChannels + route_channel; }
+  std::size_t input_floats() const;  // input_channels() * H * W: what the model reads per step
   std::size_t dyn_floats() const;  // 2 * H * W
 };
 
@@ -137,7 +146,8 @@ struct GptRuntime {
 
 // One training sequence of T steps (1 <= T <= K; every sample of a batch has the same T).
 struct GptSample {
-  std::vector<float> bev;        // (T, 3, H, W) in [0,1]: BEV_t for t = 1..T
+  std::vector<float> bev;        // (T, C, H, W) in [0,1]: the input of t = 1..T, BEV_t and, with
+                                 // C = GptConfig::input_channels() = 4, the route channel
   std::vector<float> motion;     // (T, 4): dx, dy, dyaw, speed: ego motion over [t, t+dt], in the
                                  // ego frame of t (m, m, rad, m/s). Never the 4 s future.
   std::vector<float> waypoints;  // (T, 40, 2): ego future at t+0.1..t+4.0 s, ego frame of t (m)
@@ -181,7 +191,8 @@ class GptModel {
   // Steps currently held by the KV cache (<= K).
   int cached_steps() const;
 
-  // One closed-loop decision at step t. `bev` is BEV_t, (3, H, W) in [0,1]; `last_motion` is the
+  // One closed-loop decision at step t. `bev` is the input of t, (C, H, W) in [0,1] with
+  // C = config().input_channels() (BEV_t, then the route channel); `last_motion` is the
   // motion a_{t-1} (4 floats, see GptSample::motion) executed since the previous decision, and
   // must be null exactly at the first step after reset(). Appends a_{t-1} then s_t to the cached
   // context and returns the decision head at s_t: 40 waypoints (x, y), ego frame of t, in m.
@@ -189,7 +200,7 @@ class GptModel {
   std::array<float, 2 * kGptWaypoints> decide(const float* bev, const float* last_motion);
 
   // The full (uncached) forward pass over one sequence of `steps` >= 1 steps, with the
-  // sliding-window mask when steps > K. `bev` is (steps, 3, H, W), `motion` (steps, 4). Used for
+  // sliding-window mask when steps > K. `bev` is (steps, C, H, W), `motion` (steps, 4). Used for
   // open-loop evaluation and BEV prediction; decision t equals what `decide` returns at step t.
   GptOutputs forward(const float* bev, const float* motion, int steps) const;
 

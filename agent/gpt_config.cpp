@@ -54,6 +54,7 @@ GptConfig GptConfig::preset(const std::string& name) {
     c.lr = 1e-5;
     c.weight_decay = 1e-5;
     c.adam_eps = 1e-4;
+    c.route_channel = 0;  // the paper's 3-channel layout
     c.alpha_deg = 60.0;
     c.warmup_steps = 10000;
     return c;
@@ -63,6 +64,9 @@ GptConfig GptConfig::preset(const std::string& name) {
 
 std::size_t GptConfig::bev_floats() const {
   return static_cast<std::size_t>(kGptBevChannels) * bev_size * bev_size;
+}
+std::size_t GptConfig::input_floats() const {
+  return static_cast<std::size_t>(input_channels()) * bev_size * bev_size;
 }
 std::size_t GptConfig::dyn_floats() const {
   return static_cast<std::size_t>(kGptDynChannels) * bev_size * bev_size;
@@ -87,6 +91,7 @@ std::optional<std::string> GptConfig::problem() const {
   if (n_layer < 1 || n_layer > 64) return bad("n_layer", "must be in [1, 64]");
   if (n_head < 1) return bad("n_head", "must be >= 1");
   if (cv_prior != 0 && cv_prior != 1) return bad("cv_prior", "must be 0 or 1");
+  if (route_channel != 0 && route_channel != 1) return bad("route_channel", "must be 0 or 1");
   // The paper preset's widths (4096 and 16384) are the largest any config needs; beyond 4x them
   // a weight matrix alone would not fit in memory.
   if (n_embd < 1 || n_embd > 16384 || n_embd % n_head != 0)
@@ -162,6 +167,7 @@ std::optional<std::string> GptConfig::architecture_mismatch(const GptConfig& o) 
   cmp("context_steps", context_steps, o.context_steps);
   cmp("waypoint_scale_m", waypoint_scale_m, o.waypoint_scale_m);
   cmp("cv_prior", cv_prior, o.cv_prior);
+  cmp("route_channel", route_channel, o.route_channel);
   cmp("motion_scale", motion_scale, o.motion_scale);
   return found;
 }
@@ -260,6 +266,7 @@ const std::map<std::string, Field>& fields() {
       field("dropout", &GptConfig::dropout, yaml_double),
       field("waypoint_scale_m", &GptConfig::waypoint_scale_m, yaml_double),
       field("cv_prior", &GptConfig::cv_prior, yaml_int),
+      field("route_channel", &GptConfig::route_channel, yaml_int),
       field("motion_scale", &GptConfig::motion_scale, yaml_motion_scale),
       field("batch_size", &GptConfig::batch_size, yaml_int),
       field("lr", &GptConfig::lr, yaml_double),
@@ -347,9 +354,12 @@ GptConfig gpt_config_from_json(const std::string& json, const std::string& sourc
   if (!j.is_object()) throw Error(source + ": config: expected a JSON object");
   GptConfig config;
   if (j.contains("preset") && j["preset"].is_string()) config.preset_name = j["preset"];
-  config.cv_prior = 0;  // checkpoints written before the field existed predict waypoints directly
+  // Checkpoints written before a field existed: they predict waypoints directly (cv_prior) and
+  // read the paper's three channels (route_channel).
+  config.cv_prior = 0;
+  config.route_channel = 0;
   for (const auto& [name, field] : fields()) {
-    if (!j.contains(name) && name == "cv_prior") continue;
+    if (!j.contains(name) && (name == "cv_prior" || name == "route_channel")) continue;
     if (!j.contains(name)) throw Error(source + ": config: " + name + ": missing");
     try {
       field.from_json(config, j[name]);

@@ -127,7 +127,7 @@ std::array<float, 2 * kGptWaypoints> GptModel::decide(const float* bev, const fl
   if (t > 0 && !last_motion)
     throw Error("gpt decide: last_motion is null at step " + std::to_string(t + 1) +
                 "; the model needs the motion executed since the previous decision");
-  check_finite(bev, c.bev_floats(), "gpt decide: bev");
+  check_finite(bev, c.input_floats(), "gpt decide: bev");
   if (last_motion) check_finite(last_motion, kGptMotionDim, "gpt decide: last_motion");
 
   std::array<float, 2 * kGptWaypoints> out{};
@@ -137,7 +137,7 @@ std::array<float, 2 * kGptWaypoints> GptModel::decide(const float* bev, const fl
     const auto H = c.bev_size;
     const auto opts = torch::TensorOptions().dtype(torch::kFloat32);
     // 1. the new tokens: a_{t-1} (if any), then s_t: (1, Nq, C)
-    auto bev_t = torch::from_blob(const_cast<float*>(bev), {1, kGptBevChannels, H, H}, opts);
+    auto bev_t = torch::from_blob(const_cast<float*>(bev), {1, c.input_channels(), H, H}, opts);
     auto s = m.net->encode_bev(bev_t.to(m.device));
     torch::Tensor x;
     std::vector<std::int64_t> key_steps = m.cached_steps;
@@ -184,7 +184,7 @@ GptOutputs GptModel::forward(const float* bev, const float* motion, int steps) c
   const GptConfig& c = m.config;
   if (!bev || !motion) throw Error("gpt forward: bev and motion must not be null");
   if (steps < 1) throw Error("gpt forward: steps must be >= 1");
-  check_finite(bev, c.bev_floats() * steps, "gpt forward: bev");
+  check_finite(bev, c.input_floats() * steps, "gpt forward: bev");
   check_finite(motion, static_cast<std::size_t>(kGptMotionDim) * steps, "gpt forward: motion");
   GptOutputs result;
   result.steps = steps;
@@ -194,7 +194,7 @@ GptOutputs GptModel::forward(const float* bev, const float* motion, int steps) c
     net->eval();
     const auto H = c.bev_size;
     const auto opts = torch::TensorOptions().dtype(torch::kFloat32);
-    auto bev_t = torch::from_blob(const_cast<float*>(bev), {1, steps, kGptBevChannels, H, H}, opts);
+    auto bev_t = torch::from_blob(const_cast<float*>(bev), {1, steps, c.input_channels(), H, H}, opts);
     auto motion_t = torch::from_blob(const_cast<float*>(motion), {1, steps, kGptMotionDim}, opts);
     auto out = net->forward(bev_t.to(m.device), motion_t.to(m.device));
     auto wp = (out.waypoints * c.waypoint_scale_m).to(torch::kCPU).contiguous();

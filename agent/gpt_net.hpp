@@ -220,7 +220,7 @@ class BevGptImpl : public nn::Module {
     // BEV encoder: (N, 3, H, W) -> (N, C). The patch stem keeps the first, widest activation
     // small (224 -> 56 at patch 4), which is most of the CPU cost.
     nn::Sequential enc;
-    enc->push_back(nn::Conv2d(nn::Conv2dOptions(kGptBevChannels, ch[0], c.patch).stride(c.patch)));
+    enc->push_back(nn::Conv2d(nn::Conv2dOptions(c.input_channels(), ch[0], c.patch).stride(c.patch)));
     enc->push_back(nn::ReLU());
     for (std::size_t i = 1; i < ch.size(); ++i) {
       enc->push_back(nn::Conv2d(nn::Conv2dOptions(ch[i - 1], ch[i], 4).stride(2).padding(1)));

@@ -43,6 +43,10 @@ GptPolicy::GptPolicy(const std::string& checkpoint_path, const GptRuntime& runti
 
 void GptPolicy::begin_run(const RoadMap& map) {
   rasterizer_.emplace(map, bev_config_for_size(model_.config().bev_size));
+  input_.assign(model_.config().input_floats(), 0.0f);
+  route_ = RouteChannel();
+  route_step_ = 0;
+  route_set_ = false;
   model_.reset();
   last_ego_.reset();
 }
@@ -50,7 +54,11 @@ void GptPolicy::begin_run(const RoadMap& map) {
 Decision GptPolicy::decide(const PolicyInput& input) {
   Decision decision;
   const Frame& now = input.history->back();
-  rasterizer_->full(now, now.ego.pose, bev_);  // into bev_'s buffer, kept from the last call
+  if (!route_set_ && model_.config().route_channel) {
+    route_set_ = true;  // once: a route the map cannot draw fails the first decision only
+    if (input.ego_route && input.map) route_ = RouteChannel(*input.map, *input.ego_route);
+  }
+  draw_model_input(*rasterizer_, route_, route_step_, now, model_.config().input_channels(), input_.data());
   // The model takes a_{t-1} exactly when it holds an earlier step. A decision that failed after
   // the model took its step (waypoints that are not finite) still moves last_ego_ on, so that
   // the next tick reports its own cause, not "last_motion is null".
@@ -59,7 +67,7 @@ Decision GptPolicy::decide(const PolicyInput& input) {
   if (has_past) motion = ego_motion(*last_ego_, now.ego);
   std::array<float, 2 * kGptWaypoints> waypoints;
   try {
-    waypoints = model_.decide(bev_.data.data(), has_past ? motion.data() : nullptr);
+    waypoints = model_.decide(input_.data(), has_past ? motion.data() : nullptr);
   } catch (...) {
     last_ego_ = now.ego;
     throw;

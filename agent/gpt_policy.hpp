@@ -6,8 +6,12 @@
 // trained; the action token of the previous step is the ego motion executed since then (its
 // pose now in the ego frame of the previous decision, and its speed now).
 //
+// A model with a route channel reads the ego's route (PolicyInput::ego_route, SUMO's route of
+// the ego) from the step the ego is on (agent/model_input.hpp); without a route the channel is
+// empty.
+//
 // Per decision nothing image-sized is allocated or copied: the rasterizer draws into the
-// policy's own BEV buffer, which the model reads in place (torch::from_blob). Threads: see
+// policy's own input buffer, which the model reads in place (torch::from_blob). Threads: see
 // GptRuntime (agent/gpt.hpp).
 #pragma once
 
@@ -18,6 +22,7 @@
 #include <vector>
 
 #include "agent/gpt.hpp"
+#include "agent/model_input.hpp"
 #include "sim/bev/rasterizer.hpp"
 #include "sim/world/policy.hpp"
 
@@ -52,7 +57,10 @@ class GptPolicy final : public Policy {
  private:
   GptModel model_;
   std::optional<BevRasterizer> rasterizer_;
-  Bev bev_;                        // the current BEV, (3, H, W), reused every decision
+  std::vector<float> input_;       // the current input, (C, H, W), reused every decision
+  RouteChannel route_;
+  std::size_t route_step_ = 0;     // the ego's step along route_
+  bool route_set_ = false;         // route_ is made from the first decision's ego_route
   std::optional<Actor> last_ego_;  // the ego at the previous decision
 };
 

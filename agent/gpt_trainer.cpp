@@ -16,7 +16,7 @@ void validate_gpt_batch(const GptConfig& config, const std::vector<GptSample>& b
   if (T < 1 || T > config.context_steps)
     throw Error("gpt batch: sample 0: motion: " + std::to_string(T) +
                 " steps, expected 1 to context_steps = " + std::to_string(config.context_steps));
-  const std::size_t bev = config.bev_floats() * T;
+  const std::size_t input = config.input_floats() * T, bev = config.bev_floats() * T;
   const std::size_t env = static_cast<std::size_t>(config.bev_size) * config.bev_size * T;
   for (std::size_t i = 0; i < batch.size(); ++i) {
     const GptSample& s = batch[i];
@@ -28,7 +28,7 @@ void validate_gpt_batch(const GptConfig& config, const std::vector<GptSample>& b
       check_finite(v.data(), v.size(), where + field);
     };
     check(s.motion, static_cast<std::size_t>(kGptMotionDim) * T, "motion");
-    check(s.bev, bev, "bev");
+    check(s.bev, input, "bev");
     check(s.waypoints, static_cast<std::size_t>(2 * kGptWaypoints) * T, "waypoints");
     check(s.next_bev, bev, "next_bev");
     check(s.next_env, env, "next_env");
@@ -100,7 +100,7 @@ struct GptTrainer::Impl {
     const auto& device = model.impl_->device;
     const auto T = static_cast<std::int64_t>(batch[0].steps());
     const std::int64_t H = c.bev_size;
-    auto bev = stack_field(batch, &GptSample::bev, {T, kGptBevChannels, H, H}, device);
+    auto bev = stack_field(batch, &GptSample::bev, {T, c.input_channels(), H, H}, device);
     auto motion = stack_field(batch, &GptSample::motion, {T, kGptMotionDim}, device);
     auto waypoints = stack_field(batch, &GptSample::waypoints, {T, kGptWaypoints, 2}, device);
     auto next_bev = stack_field(batch, &GptSample::next_bev, {T, kGptBevChannels, H, H}, device);

@@ -73,7 +73,7 @@ PredictionInputs prediction_inputs(const std::vector<Frame>& frames, std::size_t
 
 namespace {
 
-// The last K steps: bev (K, 3, H, W) and motion (K, 4), oldest first.
+// The last K steps: the inputs (K, C, H, W) and motion (K, 4), oldest first.
 class Window {
  public:
   Window(int capacity, std::size_t bev_floats) : capacity_(capacity), bev_floats_(bev_floats) {
@@ -126,19 +126,25 @@ Rollout predict_rollout(const std::vector<Frame>& history, BevRasterizer& raster
     throw Error("prediction: context_steps and steps must be >= 1");
   const int H = raster.config().height_px, W = raster.config().width_px;
   const std::size_t plane = static_cast<std::size_t>(H) * W;
-  const std::size_t bev_floats = 3 * plane, dyn_floats = 2 * plane;
+  const int channels = options.route ? 4 : 3;
+  const std::size_t input_floats = static_cast<std::size_t>(channels) * plane, dyn_floats = 2 * plane;
 
-  Window window(options.context_steps, bev_floats);
-  Bev bev;
+  Window window(options.context_steps, input_floats);
+  static const RouteChannel no_route;
+  const RouteChannel& route = options.route ? *options.route : no_route;
+  std::size_t route_step = 0;
   const std::size_t first = history.size() > static_cast<std::size_t>(options.context_steps)
                                 ? history.size() - static_cast<std::size_t>(options.context_steps)
                                 : 0;
+  // The route step of the frames before the window, so that its first one is matched in order.
+  for (std::size_t i = 0; options.route && i < first; ++i)
+    route_step = route.follow(history[i].ego.pose.position(), route_step);
   for (std::size_t i = first; i < history.size(); ++i) {
     if (i > first) window.set_last_motion(ego_motion(history[i - 1].ego, history[i].ego));
-    raster.full(history[i], history[i].ego.pose, bev);
-    std::copy(bev.data.begin(), bev.data.end(), window.push());
+    draw_model_input(raster, route, route_step, history[i], channels, window.push());
   }
 
+  Bev bev;
   Rollout out;
   out.height = H;
   out.width = W;
@@ -161,10 +167,16 @@ Rollout predict_rollout(const std::vector<Frame>& history, BevRasterizer& raster
     ego = next;
     out.ego.push_back(ego);
     if (h == options.steps) break;
-    // BEV_{t0+h}: the map at the new pose plus the predicted dynamics (channels are disjoint).
+    // BEV_{t0+h}: the map at the new pose plus the predicted dynamics (channels are disjoint),
+    // then the route there.
     raster.env(ego.pose, bev);
-    std::copy(dyn, dyn + dyn_floats, bev.data.begin() + static_cast<std::ptrdiff_t>(plane));
-    std::copy(bev.data.begin(), bev.data.end(), window.push());
+    float* input = window.push();
+    std::copy(bev.data.begin(), bev.data.begin() + static_cast<std::ptrdiff_t>(plane), input);
+    std::copy(dyn, dyn + dyn_floats, input + plane);
+    if (options.route) {
+      route_step = route.follow(ego.pose.position(), route_step);
+      route.draw(raster, ego.pose, route_step, input + 3 * plane);
+    }
   }
   return out;
 }

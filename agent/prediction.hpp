@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "agent/gpt.hpp"
+#include "agent/model_input.hpp"
 #include "sim/bev/rasterizer.hpp"
 #include "sim/world/world.hpp"
 
@@ -79,6 +80,9 @@ struct RolloutOptions {
   int context_steps = 8;     // K: the most steps the model sees
   int steps = 60;            // N: future steps (6 s at 0.1 s)
   bool needs_decision = false;  // `model` actions: a forward pass for the decision before each step
+  // A model with the route channel (GptConfig::route_channel): each step's input gets the ego's
+  // route (agent/model_input.hpp), followed from the first history frame to the predicted ego.
+  const RouteChannel* route = nullptr;
 };
 
 struct Rollout {

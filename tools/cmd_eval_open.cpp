@@ -2,7 +2,9 @@
 // logged frames. Every policy is evaluated on the same frames: the end frames of the dataset's
 // samples with --context frames of history (16 by default, for every policy; a GPT reads the
 // last K of them) and 4 s of logged future, of the chosen split. No policy sees a frame after
-// the decision: idm's route is the edges driven so far, extended straight on.
+// the decision. Routes are navigation, not the future: idm and a GPT with the route channel get
+// the scene's route as recorded (SUMO's route of the vehicle); in a log without routes idm's
+// route is the edges driven so far, extended straight on.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -72,6 +74,13 @@ class OpenLoopPredictor {
     return fallback;
   }
 
+  bool route_channel() const {
+#ifdef BEVSIM_HAVE_GPT
+    if (model_) return model_->config().route_channel != 0;
+#endif
+    return false;
+  }
+
   bool is_gpt() const {
 #ifdef BEVSIM_HAVE_GPT
     return model_ != nullptr;
@@ -83,20 +92,22 @@ class OpenLoopPredictor {
   // `window` holds k frames of history then the logged future; `sample` is the GPT's input at
   // the same decision (its own K frames), unused by the other policies.
   std::vector<Vec2> predict(const std::vector<Frame>& window, int k, const agent::GptSample& sample,
-                            const RoadMap& map) {
+                            const RoadMap& map, const std::vector<std::string>& scene_route) {
     const std::size_t now = static_cast<std::size_t>(k - 1);
     if (spec_ == "cv") {
       agent::ConstantVelocityPolicy cv;
       return decide(cv, window, now, map, {});
     }
     if (spec_ == "idm") {
-      // The navigation route: the edges the logged ego has driven along up to the decision,
+      // The navigation route: the scene's own (SUMO's route of the vehicle, as the closed loop
+      // gives it, and as the GPT's route channel reads it). A log recorded before routes were
+      // stored has none: then the edges the logged ego has driven along up to the decision,
       // straight on from there (the logged future would tell it which way the ego turns).
       constexpr double kRouteAheadM = 300.0;
       std::vector<Vec2> driven;
-      for (std::size_t i = 0; i <= now; ++i) driven.push_back(window[i].ego.pose.position());
+      for (std::size_t i = 0; i <= now && scene_route.empty(); ++i) driven.push_back(window[i].ego.pose.position());
       const std::vector<std::string> route =
-          extend_route_straight(map, route_from_positions(map, driven), kRouteAheadM);
+          !scene_route.empty() ? scene_route : extend_route_straight(map, route_from_positions(map, driven), kRouteAheadM);
       agent::IdmPolicy idm;
       idm.begin_run(map);
       return decide(idm, window, now, map, route);
@@ -192,9 +203,10 @@ int eval_command(const EvalArgs& args) {
   // The GPT's inputs come from the same logs with its own K: the same scenes, and every end frame
   // of `dataset` is one of its end frames too (K <= --context).
   std::optional<agent::Dataset> model_dataset;
-  if (model_k > 0 && model_k != args.context) {
+  if (model_k > 0 && (model_k != args.context || predictor.route_channel())) {
     agent::DatasetConfig model_config = config;
     model_config.context_steps = model_k;
+    model_config.route_channel = predictor.route_channel();
     model_dataset.emplace(agent::Dataset::open(logs, model_config));
   }
   std::vector<agent::SampleRef> refs;
@@ -232,7 +244,7 @@ int eval_command(const EvalArgs& args) {
     auto it = maps.find(scene.network);
     if (it == maps.end()) it = maps.emplace(scene.network, load_road_map(dataset.network_paths()[scene.network])).first;
     OpenLoopInput in;
-    in.predicted = predictor.predict(window, config.context_steps, sample, it->second);
+    in.predicted = predictor.predict(window, config.context_steps, sample, it->second, scene.meta.route);
     in.truth = agent::logged_future_ego(window, static_cast<std::size_t>(config.context_steps - 1));
     const MetricMap m = open_loop_metrics(in);
     per_decision.push_back(m);

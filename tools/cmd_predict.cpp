@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -129,6 +130,9 @@ class Predictor {
     options.context_steps = K;
     options.steps = steps;
     options.needs_decision = model_actions;
+    std::optional<agent::RouteChannel> route;  // the ego's SUMO route, for a route-channel model
+    if (model_.config().route_channel) route.emplace(run.map, run.ego_route);
+    options.route = route ? &*route : nullptr;
     const agent::Rollout rollout = agent::predict_rollout(inputs.history, raster, step_model, ego_step, options);
 
     // The truth and the baselines, seen from the rollout's ego (the logged one with `logged`).

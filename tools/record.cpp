@@ -11,7 +11,9 @@
 namespace bevsim::tools {
 
 RecordStats record_item(LogWriter& writer, const SuiteItem& item, const RecordOptions& options) {
-  const ReferenceRun run = run_reference(item.scenario, item.seed, RunOptions{});
+  RunOptions run_options;
+  run_options.record_routes = true;
+  const ReferenceRun run = run_reference(item.scenario, item.seed, run_options);
   RecordStats stats;
   RunInfo info;
   info.scenario = item.scenario.name;
@@ -45,7 +47,8 @@ RecordStats record_item(LogWriter& writer, const SuiteItem& item, const RecordOp
     for (const auto& [id, range] : stay) {
       if (!options.all_egos && id != item.scenario.ego.id) continue;
       if (range.second - range.first + 1 < min_frames) continue;
-      writer.add_scene({id, range.first, range.second});
+      const auto route = run.routes.find(id);
+      writer.add_scene({id, range.first, range.second, route != run.routes.end() ? route->second : std::vector<std::string>{}});
       ++stats.scenes;
       stats.scene_hours += static_cast<double>(range.second - range.first) * info.dt / 3600.0;
     }

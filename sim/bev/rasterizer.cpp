@@ -199,6 +199,7 @@ void BevConfig::validate() const {
   check_intensity("red", red);
   check_intensity("yellow", yellow);
   check_intensity("green", green);
+  check_intensity("route", route);
   if (!(std::isfinite(signal_length_m) && signal_length_m > 0.0))
     fail("signal_length_m", "must be finite and > 0, got " + std::to_string(signal_length_m));
   if (!(std::isfinite(min_actor_extent_m) && min_actor_extent_m >= 0.0))
@@ -925,12 +926,12 @@ void BevRasterizer::draw_dyn(const Frame& frame, const Pose& ego_pose) {
   if (config_.draw_ego) draw_box(frame.ego, level_of(config_.ego));
 }
 
-void BevRasterizer::dyn_to_float(Bev& out) const {
+void BevRasterizer::dyn_to_float(float* out) const {
   // Zeros everywhere (one memset per channel, the fastest way to write them), then the painted
   // spans, skipping their blank stretches.
   const int w = config_.width_px, h = config_.height_px;
   for (int c : {Bev::kActors, Bev::kSignals}) {
-    float* dst = out.channel(c);
+    float* dst = out + static_cast<std::size_t>(c) * w * h;
     const std::uint8_t* src = planes_[c].data();
     const DynSpans& spans = spans_[c - 1];
     std::memset(dst, 0, sizeof(float) * static_cast<std::size_t>(w) * h);
@@ -967,15 +968,64 @@ void BevRasterizer::dyn(const Frame& frame, const Pose& ego_pose, Bev& out) {
   out.resize(config_.height_px, config_.width_px);
   const std::size_t n = planes_[0].size();
   std::memset(out.channel(Bev::kRoad), 0, sizeof(float) * n);
-  dyn_to_float(out);
+  dyn_to_float(out.data.data());
 }
 
 void BevRasterizer::full(const Frame& frame, const Pose& ego_pose, Bev& out) {
-  check_finite_pose(ego_pose, "full");
   out.resize(config_.height_px, config_.width_px);
-  env_to_float(ego_pose, out.channel(Bev::kRoad));
+  full(frame, ego_pose, out.data.data());
+}
+
+void BevRasterizer::full(const Frame& frame, const Pose& ego_pose, float* out) {
+  check_finite_pose(ego_pose, "full");
+  env_to_float(ego_pose, out);
   draw_dyn(frame, ego_pose);
   dyn_to_float(out);
+}
+
+BevRoute make_bev_route(const RoadMap& map, const RouteLanes& lanes) {
+  BevRoute route;
+  for (const RouteLanes::Piece& piece : lanes.pieces) {
+    const Lane& lane = map.lanes.at(piece.lane);
+    if (lane.polygon.size() < 3) continue;
+    BevRoute::Piece out;
+    out.polygon = lane.polygon;
+    out.step = piece.step;
+    bev_detail::Box box;
+    for (const Vec2& p : lane.polygon) box.grow(p);
+    out.min_corner = {box.min_x, box.min_y};
+    out.max_corner = {box.max_x, box.max_y};
+    route.pieces.push_back(std::move(out));
+  }
+  return route;
+}
+
+void BevRasterizer::route(const Pose& ego_pose, const BevRoute& route, std::size_t from_step,
+                          float* out) {
+  check_finite_pose(ego_pose, "route");
+  const int w = config_.width_px, h = config_.height_px;
+  route_plane_.assign(static_cast<std::size_t>(w) * h, 0);
+  cv::Mat plane(h, w, CV_8UC1, route_plane_.data());
+  const View view(ego_pose, config_);
+  const RasterFromWorld t(ego_pose, config_);
+  const cv::Scalar color(level_of(config_.route));
+  for (const BevRoute::Piece& piece : route.pieces) {
+    if (piece.step < from_step) continue;
+    bev_detail::Box box;
+    box.grow(piece.min_corner);
+    box.grow(piece.max_corner);
+    if (!view.overlaps(box)) continue;
+    points_.resize(2 * piece.polygon.size());
+    for (std::size_t i = 0; i < piece.polygon.size(); ++i) {
+      const double x = piece.polygon[i].x(), y = piece.polygon[i].y();
+      points_[2 * i] = to_fixed(t.a00 * x + t.a01 * y + t.a02);
+      points_[2 * i + 1] = to_fixed(t.a10 * x + t.a11 * y + t.a12);
+    }
+    const cv::Point* pts = reinterpret_cast<const cv::Point*>(points_.data());
+    const int n = static_cast<int>(piece.polygon.size());
+    cv::fillPoly(plane, &pts, &n, 1, color, cv::LINE_AA, kShift);
+  }
+  bev_detail::levels_to_values(route_plane_.data(), out, route_plane_.size());
 }
 
 void BevRasterizer::full_u8(const Frame& frame, const Pose& ego_pose,

@@ -71,6 +71,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "sim/world/route.hpp"
 #include "sim/world/world.hpp"
 
 namespace bevsim {
@@ -112,6 +113,8 @@ struct BevConfig {
   float red = 1.0f;
   float yellow = 0.6f;
   float green = 0.3f;
+  // The route channel (BevRasterizer::route), in (0, 1].
+  float route = 1.0f;
 
   BevEnvSource env_source = BevEnvSource::tiles;  // how env draws ch0
 
@@ -152,6 +155,19 @@ struct Bev {
   }
   float* channel(int c) { return data.data() + static_cast<std::size_t>(c) * height * width; }
 };
+
+// A navigation route prepared for drawing: the polygon of every lane of RouteLanes, with the
+// route step it belongs to and its bounding box (world frame).
+struct BevRoute {
+  struct Piece {
+    Polygon polygon;
+    std::size_t step = 0;
+    Vec2 min_corner{0.0, 0.0}, max_corner{0.0, 0.0};
+  };
+  std::vector<Piece> pieces;  // ordered by step
+  bool empty() const { return pieces.empty(); }
+};
+BevRoute make_bev_route(const RoadMap& map, const RouteLanes& lanes);
 
 // Counters of the last call, for tests and profiling.
 struct BevStats {
@@ -211,6 +227,16 @@ class BevRasterizer {
   void full(const Frame& frame, const Pose& ego_pose, Bev& out);
   Bev full(const Frame& frame, const Pose& ego_pose);
   Bev full(const Frame& frame) { return full(frame, frame.ego.pose); }
+  // The same into `out`, which holds 3 * H * W floats (channel-major, as Bev::data): for callers
+  // that keep more channels after these in one buffer (the model's input, agent/model_input.hpp).
+  void full(const Frame& frame, const Pose& ego_pose, float* out);
+
+  // The route channel: the lanes of the route's steps from `from_step` on, seen from
+  // `ego_pose`, into `out` (H * W floats, row-major): `config().route` inside a lane, 0 outside,
+  // the edges anti-aliased like the map's (OpenCV LINE_AA, 8-bit levels as the other channels).
+  // Drawn from polygons every call: a route is a few lanes in view, so a cache would not pay.
+  // Throws bevsim::Error on a non-finite pose.
+  void route(const Pose& ego_pose, const BevRoute& route, std::size_t from_step, float* out);
 
   // The 8-bit variant of `full`: (3, H, W) levels, value = bev_level_value(q). `out` is resized.
   void full_u8(const Frame& frame, const Pose& ego_pose, std::vector<std::uint8_t>& out);
@@ -235,7 +261,7 @@ class BevRasterizer {
   bev_detail::MosaicView mosaic_view() const;
   void env_to_float(const Pose& ego_pose, float* out);
   void draw_dyn(const Frame& frame, const Pose& ego_pose);
-  void dyn_to_float(Bev& out) const;
+  void dyn_to_float(float* out) const;
 
   BevConfig config_;
   std::shared_ptr<const StaticMap> map_;
@@ -251,6 +277,7 @@ class BevRasterizer {
   std::vector<std::uint8_t> canvas_;  // a tile being rendered, with its margin
   // Scratch, one 8-bit H x W plane per channel (ch0, ch1, ch2), and culling state.
   std::vector<std::uint8_t> planes_[3];
+  std::vector<std::uint8_t> route_plane_;  // scratch of `route`
   // Per row of ch1 and ch2, the columns [lo, hi] the last dyn painted (lo > hi: none): only
   // those are cleared and converted.
   struct DynSpans {

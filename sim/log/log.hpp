@@ -13,6 +13,13 @@
 //   scene(id, run_id, ego_id, first_frame, last_frame, frame_count, duration)
 //                             one ego's view of a run: frames [first_frame, last_frame]
 //                             (indexes into the run, inclusive) with `ego_id` as the ego
+//   scene_route(scene_id, edges)
+//                             the navigation route of a scene's ego: SUMO's route of the vehicle
+//                             when it was first seen, edge ids separated by single spaces (as in
+//                             SUMO's own route files). Optional: logs written before it have no
+//                             such table and scenes without a row have no route; both read as
+//                             an empty SceneMeta::route (the table is not a format change, so
+//                             older builds still read newer logs)
 //
 // Frames are stored once per *run*, not once per scene: with `--egos all` every vehicle that
 // stays long enough is the ego of its own scene, and those scenes share one run's frames. A
@@ -42,6 +49,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/world/world.hpp"
@@ -65,9 +73,14 @@ struct RunInfo {
 
 // A scene to add to the open run: `ego_id` is the ego of frames [first_frame, last_frame].
 struct SceneInfo {
+  SceneInfo() = default;
+  SceneInfo(std::string ego, std::int64_t first, std::int64_t last, std::vector<std::string> edges = {})
+      : ego_id(std::move(ego)), first_frame(first), last_frame(last), route(std::move(edges)) {}
+
   std::string ego_id;
   std::int64_t first_frame = 0;  // index into the run's frames, as returned by add_frame
   std::int64_t last_frame = 0;   // inclusive, >= first_frame
+  std::vector<std::string> route;  // the ego's route (edge ids), or empty for none
 };
 
 // Lightweight description of a stored scene (no frames).
@@ -84,7 +97,13 @@ struct SceneMeta {
   std::string ego_id;
   std::int64_t first_frame = 0;  // index into the run's frames
   std::int64_t last_frame = 0;   // inclusive
+  std::vector<std::string> route;  // the ego's navigation route (edge ids); empty: not recorded
 };
+
+// The edges of a scene_route row ("a b c") and back. Edge ids are non-empty and hold no
+// whitespace (SUMO's route files separate them by spaces too).
+std::vector<std::string> split_route_edges(const std::string& edges);
+std::string join_route_edges(const std::vector<std::string>& edges);
 
 // Appends runs to a log file. Move-only. Destroying a writer with an open run rolls it back.
 class LogWriter {

@@ -56,19 +56,26 @@ std::string actor_range_problem(const Actor& a) {
 
 struct LogReader::Impl {
   std::shared_ptr<Connection> c;
+  std::string scene_query;  // scene_query(whether the log has routes)
   std::string bevsim_version;
   std::string created_at;
 };
 
 namespace {
 
-constexpr const char* kSceneQuery =
-    "SELECT s.id, s.run_id, r.scenario, r.seed, r.network_path, r.network_hash, r.dt, "
-    "s.duration, s.frame_count, s.ego_id, s.first_frame, s.last_frame, r.first_frame_id, "
-    "r.frame_count "
-    "FROM scene s JOIN run r ON r.id = s.run_id";
+// The scene query: 14 columns, and a 15th, the route's edges (NULL for a scene without one),
+// in logs that have the scene_route table (logs written before it have none).
+std::string scene_query(bool with_routes) {
+  return std::string(
+             "SELECT s.id, s.run_id, r.scenario, r.seed, r.network_path, r.network_hash, r.dt, "
+             "s.duration, s.frame_count, s.ego_id, s.first_frame, s.last_frame, r.first_frame_id, "
+             "r.frame_count") +
+         (with_routes ? ", sr.edges FROM scene s JOIN run r ON r.id = s.run_id "
+                        "LEFT JOIN scene_route sr ON sr.scene_id = s.id"
+                      : " FROM scene s JOIN run r ON r.id = s.run_id");
+}
 
-// Fills `m` from a row of kSceneQuery, after checking each value's type and that the scene lies
+// Fills `m` from a row of scene_query, after checking each value's type and that the scene lies
 // inside its run, and returns the scene's first frame id. Throws bevsim::Error naming the scene.
 std::int64_t scene_from_row(const Connection& c, sqlite3_stmt* s, SceneMeta& m) {
   static const char* const names[] = {"scene.id",
@@ -137,6 +144,16 @@ std::int64_t scene_from_row(const Connection& c, sqlite3_stmt* s, SceneMeta& m) 
     corrupt("duration " + std::to_string(m.duration_s) + " s does not match its " + std::to_string(m.frame_count) +
             " frames of " + std::to_string(m.dt) + " s");
   if (m.seed < 0) corrupt("run.seed " + std::to_string(m.seed) + " is negative (a SUMO seed is >= 0)");
+  m.route.clear();
+  if (sqlite3_column_count(s) > 14 && sqlite3_column_type(s, 14) != SQLITE_NULL) {
+    if (!holds_text(s, 14))
+      corrupt(std::string("scene_route.edges is ") + storage_class_name(sqlite3_column_type(s, 14)) + ", not TEXT");
+    m.route = split_route_edges(column_text(s, 14));
+    if (m.route.empty()) corrupt("scene_route.edges is empty");
+    for (const std::string& edge : m.route)
+      if (edge.empty() || edge.find_first_of(" \t\r\n") != std::string::npos)
+        corrupt("scene_route.edges `" + column_text(s, 14) + "` is not edge ids separated by single spaces");
+  }
   return sqlite3_column_int64(s, 12) + m.first_frame;
 }
 
@@ -302,8 +319,13 @@ LogReader LogReader::open(const std::string& path) {
   };
   impl->bevsim_version = get("bevsim_version");
   impl->created_at = get("created_at");
+  {
+    Stmt has_routes(*impl->c, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'scene_route'");
+    impl->scene_query = scene_query(sqlite3_step(has_routes.get()) == SQLITE_ROW &&
+                                    sqlite3_column_int64(has_routes.get(), 0) > 0);
+  }
   // Preparing the queries checks that every table and column is there.
-  Stmt(*impl->c, kSceneQuery);
+  Stmt(*impl->c, impl->scene_query.c_str());
   Stmt(*impl->c, "SELECT id, t FROM frame");
   Stmt(*impl->c,
        "SELECT frame_id, actor_id, kind, x, y, yaw, speed, accel, length, width "
@@ -325,7 +347,7 @@ std::vector<std::pair<std::int64_t, std::string>> LogReader::signal_lanes() cons
 
 std::vector<SceneMeta> LogReader::scenes() const {
   const Connection& c = *impl_->c;
-  Stmt q(c, (std::string(kSceneQuery) + " ORDER BY s.id").c_str());
+  Stmt q(c, (impl_->scene_query + " ORDER BY s.id").c_str());
   std::vector<SceneMeta> out;
   int rc;
   while ((rc = sqlite3_step(q.get())) == SQLITE_ROW) {
@@ -353,7 +375,7 @@ std::vector<SceneMeta> LogReader::scenes() const {
 
 SceneMeta LogReader::scene(std::int64_t scene_id) const {
   const Connection& c = *impl_->c;
-  Stmt q(c, (std::string(kSceneQuery) + " WHERE s.id = ?1").c_str());
+  Stmt q(c, (impl_->scene_query + " WHERE s.id = ?1").c_str());
   q.integer(1, scene_id);
   SceneMeta m;
   const int rc = sqlite3_step(q.get());
@@ -455,7 +477,7 @@ FrameCursor LogReader::frames(std::int64_t scene_id, std::int64_t offset,
   SceneMeta m;
   std::int64_t first_id;
   {
-    Stmt q(c, (std::string(kSceneQuery) + " WHERE s.id = ?1").c_str());
+    Stmt q(c, (impl_->scene_query + " WHERE s.id = ?1").c_str());
     q.integer(1, scene_id);
     const int rc = sqlite3_step(q.get());
     if (rc == SQLITE_DONE) throw Error(c.path + ": no scene with id " + std::to_string(scene_id));

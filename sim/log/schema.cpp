@@ -1,11 +1,33 @@
 // The log's schema (format version kLogFormatVersion, described in sim/log/log.hpp) and the
 // checks shared by the writer and the reader: file header, connection set-up, meta table.
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 
 #include "sim/log/log.hpp"
 #include "sim/log/sqlite.hpp"
+
+namespace bevsim {
+
+std::vector<std::string> split_route_edges(const std::string& edges) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  while (at < edges.size()) {
+    const std::size_t end = std::min(edges.find(' ', at), edges.size());
+    out.push_back(edges.substr(at, end - at));
+    at = end + 1;
+  }
+  return out;
+}
+
+std::string join_route_edges(const std::vector<std::string>& edges) {
+  std::string out;
+  for (const std::string& e : edges) out += (out.empty() ? "" : " ") + e;
+  return out;
+}
+
+}  // namespace bevsim
 
 namespace bevsim::log_detail {
 
@@ -57,7 +79,10 @@ const char* const kLogSchema =
     "  frame_count INTEGER NOT NULL,\n"
     "  " BEVSIM_REAL("duration") ") STRICT;\n"
     "CREATE INDEX IF NOT EXISTS scene_by_run ON scene(run_id);\n"
-    "CREATE INDEX IF NOT EXISTS scene_by_ego ON scene(ego_id);\n";
+    "CREATE INDEX IF NOT EXISTS scene_by_ego ON scene(ego_id);\n"
+    "CREATE TABLE IF NOT EXISTS scene_route(\n"
+    "  scene_id INTEGER PRIMARY KEY REFERENCES scene(id),\n"
+    "  edges TEXT NOT NULL) STRICT;\n";
 #undef BEVSIM_REAL
 
 std::string column_text(sqlite3_stmt* s, int i) {

@@ -78,7 +78,7 @@ void RunInfo::validate() const {
 
 struct LogWriter::Impl {
   std::unique_ptr<Connection> c;  // declared first: the statements below finalize before it closes
-  Stmt ins_run, upd_run, max_frame, ins_frame, ins_scene;
+  Stmt ins_run, upd_run, max_frame, ins_frame, ins_scene, ins_route;
   // ins_actors[k] / ins_signals[k] insert k rows at once, prepared on first use.
   std::vector<Stmt> ins_actors, ins_signals;
 
@@ -216,6 +216,10 @@ LogWriter LogWriter::open_log(const std::string& path) {
     }
     c.exec("COMMIT", "cannot create the log");
     read_meta(c);
+  } else {
+    // A log from before the optional tables (scene_route) gets them; every statement of the
+    // schema is IF NOT EXISTS, so nothing else changes.
+    c.exec(kLogSchema, "cannot add the newer log tables");
   }
 
   impl->ins_run = Stmt(c,
@@ -227,6 +231,7 @@ LogWriter LogWriter::open_log(const std::string& path) {
   impl->ins_scene = Stmt(c,
                          "INSERT INTO scene(run_id, ego_id, first_frame, last_frame, "
                          "frame_count, duration) VALUES (?1,?2,?3,?4,?5,?6)");
+  impl->ins_route = Stmt(c, "INSERT INTO scene_route(scene_id, edges) VALUES (?1, ?2)");
   return LogWriter(std::move(impl));
 }
 
@@ -348,6 +353,9 @@ std::int64_t LogWriter::add_scene(const SceneInfo& scene) {
   w.require_run("add_scene");
   const std::string where = w.c->path + ": add_scene(ego '" + scene.ego_id + "')";
   if (scene.ego_id.empty()) throw Error(where + ": ego_id is empty");
+  for (const std::string& edge : scene.route)
+    if (edge.empty() || edge.find_first_of(" \t\r\n") != std::string::npos)
+      throw Error(where + ": route edge `" + edge + "` is empty or holds whitespace");
   const auto n = static_cast<std::int64_t>(w.frame_t.size());
   if (scene.first_frame < 0 || scene.first_frame > scene.last_frame || scene.last_frame >= n)
     throw Error(where + ": frame range [" + std::to_string(scene.first_frame) + ", " +
@@ -377,7 +385,15 @@ std::int64_t LogWriter::add_scene(const SceneInfo& scene) {
   s.integer(5, scene.last_frame - scene.first_frame + 1);
   s.real(6, w.frame_t[scene.last_frame] - w.frame_t[scene.first_frame]);
   w.step(s, "add_scene: cannot write the scene");
-  return sqlite3_last_insert_rowid(w.c->db);
+  const std::int64_t id = sqlite3_last_insert_rowid(w.c->db);
+  if (!scene.route.empty()) {
+    const Stmt& r = w.ins_route;
+    const std::string edges = join_route_edges(scene.route);  // bound without a copy: lives until the step
+    r.integer(1, id);
+    r.text(2, edges);
+    w.step(r, "add_scene: cannot write the scene's route");
+  }
+  return id;
 }
 
 void LogWriter::commit_run() {
@@ -441,6 +457,19 @@ void LogWriter::append_log(const std::string& other_path) {
   exec("INSERT INTO main.scene SELECT id + " + scene_off + ", run_id + " + run_off +
        ", ego_id, first_frame, last_frame, frame_count, duration FROM part.scene ORDER BY id",
        "cannot copy scenes");
+  // Parts written before routes were stored have no scene_route table.
+  bool part_has_routes = false;
+  {
+    sqlite3_stmt* stmt = nullptr;
+    if (sqlite3_prepare_v2(db, "SELECT count(*) FROM part.sqlite_master WHERE type = 'table' AND name = 'scene_route'",
+                           -1, &stmt, nullptr) == SQLITE_OK &&
+        sqlite3_step(stmt) == SQLITE_ROW)
+      part_has_routes = sqlite3_column_int64(stmt, 0) > 0;
+    sqlite3_finalize(stmt);
+  }
+  if (part_has_routes)
+    exec("INSERT INTO main.scene_route SELECT scene_id + " + scene_off + ", edges FROM part.scene_route ORDER BY scene_id",
+         "cannot copy scene routes");
   exec("COMMIT", "cannot commit");
   exec("DETACH DATABASE part", "cannot detach");
 }

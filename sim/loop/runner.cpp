@@ -83,6 +83,13 @@ ReferenceRun run_reference(const Scenario& scenario, int seed, const RunOptions&
   std::function<void(long)> schedule_tick;
   auto record = [&] {
     run.frames.push_back(world.frame());
+    if (options.record_routes) {
+      auto note_route = [&](const Actor& a) {
+        if (a.kind == ActorKind::vehicle && !run.routes.count(a.id)) run.routes.emplace(a.id, world.vehicle_route(a.id));
+      };
+      note_route(run.frames.back().ego);
+      for (const Actor& a : run.frames.back().actors) note_route(a);
+    }
     if (on_frame) on_frame(run.frames.back(), run.map);
   };
   schedule_tick = [&](long k) {

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,6 +34,7 @@ struct RunOptions {
   std::size_t history_frames = 64;  // frames of history kept for the policy
   bool gui = false;            // show the closed-loop pass in sumo-gui (libtraci)
   bool keep_paths = false;     // fill ScenarioResult::ego_path / reference_path
+  bool record_routes = false;  // fill ReferenceRun::routes (recording)
   // The ego planner's dynamic limits; empty: from the ego's vType (limits_for).
   std::optional<planner::Limits> limits;
   // Overrides every scenario's `background` (e.g. replay for `track` regressions); empty: the
@@ -48,6 +50,9 @@ struct ReferenceRun {
   std::vector<Frame> frames;
   RoadMap map;
   std::vector<std::string> ego_route;
+  // With RunOptions::record_routes: every vehicle's SUMO route (edge ids) as it was when the
+  // vehicle was first seen, by vehicle id.
+  std::map<std::string, std::vector<std::string>> routes;
 };
 ReferenceRun run_reference(const Scenario& scenario, int seed, const RunOptions& options,
                            const std::function<void(const Frame&, const RoadMap&)>& on_frame = {});

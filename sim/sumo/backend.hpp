@@ -247,6 +247,11 @@ class Backend final : public SumoBackend {
   long ticks() const override { return ticks_; }
   bool ego_present() const override { return ego_present_; }
   std::vector<std::string> ego_route() const override { return ego_route_; }
+  std::vector<std::string> vehicle_route(const std::string& id) const override {
+    std::vector<std::string> route;
+    call("route of vehicle " + id, [&] { route = sumo_api::Vehicle::getRoute(id); });
+    return route;
+  }
   VehicleDynamics ego_dynamics() const override { return ego_dynamics_; }
 
   Frame frame() const override {

@@ -23,6 +23,7 @@ class SumoBackend {
   virtual long ticks() const = 0;
   virtual bool ego_present() const = 0;
   virtual std::vector<std::string> ego_route() const = 0;
+  virtual std::vector<std::string> vehicle_route(const std::string& id) const = 0;
   virtual VehicleDynamics ego_dynamics() const = 0;
   virtual void place_ego(const Pose& centre) = 0;
   virtual std::vector<std::string> replay_background(const std::vector<Actor>& actors) = 0;

@@ -115,6 +115,7 @@ double SumoWorld::time() const { return impl_->backend->time(); }
 long SumoWorld::ticks() const { return impl_->backend->ticks(); }
 bool SumoWorld::ego_present() const { return impl_->backend->ego_present(); }
 std::vector<std::string> SumoWorld::ego_route() const { return impl_->backend->ego_route(); }
+std::vector<std::string> SumoWorld::vehicle_route(const std::string& id) const { return impl_->backend->vehicle_route(id); }
 VehicleDynamics SumoWorld::ego_dynamics() const { return impl_->backend->ego_dynamics(); }
 void SumoWorld::place_ego(const Pose& centre) { impl_->backend->place_ego(centre); }
 std::vector<std::string> SumoWorld::replay_background(const std::vector<Actor>& actors) { return impl_->backend->replay_background(actors); }

@@ -80,6 +80,9 @@ class SumoWorld {
   bool ego_present() const;
   // The edges of the ego's route, in order (for route-following policies).
   std::vector<std::string> ego_route() const;
+  // The edges of a vehicle's route now (SUMO's getRoute: the whole route, passed edges too).
+  // Throws bevsim::Error for a vehicle that is not in the network.
+  std::vector<std::string> vehicle_route(const std::string& id) const;
   // The ego's vType dynamics (accel, decel, emergencyDecel, length, maxSpeed), read when it
   // entered the network.
   VehicleDynamics ego_dynamics() const;

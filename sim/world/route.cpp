@@ -6,6 +6,8 @@
 #include <limits>
 #include <map>
 
+#include "sim/world/error.hpp"
+
 namespace bevsim {
 
 namespace {
@@ -100,16 +102,18 @@ std::pair<double, double> RoutePath::project(const Vec2& p, double s_min, double
 
 namespace {
 
-double distance_to_lane(const Lane& lane, const Vec2& p) {
+double distance_to_polyline(const Polyline& line, const Vec2& p) {
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < lane.centreline.size(); ++i) {
-    const Vec2 a = lane.centreline[i], d = lane.centreline[i + 1] - a;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Vec2 a = line[i], d = line[i + 1] - a;
     const double len2 = d.squaredNorm();
     const double u = len2 > 1e-12 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
     best = std::min(best, (p - (a + u * d)).norm());
   }
   return best;
 }
+
+double distance_to_lane(const Lane& lane, const Vec2& p) { return distance_to_polyline(lane.centreline, p); }
 
 // Follows internal lanes from `lane` until a lane on `edge`; returns the chain (without `lane`).
 std::vector<std::size_t> chain_to_edge(const RoadMap& map, std::size_t lane, const std::string& edge) {
@@ -308,6 +312,41 @@ std::vector<std::string> extend_route_straight(const RoadMap& map, std::vector<s
     added += best_lane->length();
   }
   return route;
+}
+
+RouteLanes route_lanes(const RoadMap& map, const std::vector<std::string>& edges) {
+  std::map<std::string, std::vector<std::size_t>> lanes_of_edge;
+  for (std::size_t i = 0; i < map.lanes.size(); ++i)
+    if (map.lanes[i].drivable && !map.lanes[i].internal) lanes_of_edge[map.lanes[i].edge_id].push_back(i);
+  RouteLanes route;
+  route.edges = edges;
+  for (std::size_t step = 0; step < edges.size(); ++step) {
+    const auto here = lanes_of_edge.find(edges[step]);
+    if (here == lanes_of_edge.end())
+      throw Error("route: edge '" + edges[step] + "' (step " + std::to_string(step) + " of " +
+                  std::to_string(edges.size()) + ") has no drivable lane on this network");
+    std::vector<std::size_t> through;  // internal lanes to the next edge, each once
+    auto add = [&](std::size_t lane) {
+      route.pieces.push_back({lane, step, map.lanes[lane].centreline, map.lanes[lane].width});
+    };
+    for (std::size_t lane : here->second) {
+      add(lane);
+      if (step + 1 == edges.size()) continue;
+      for (std::size_t li : chain_to_edge(map, lane, edges[step + 1]))
+        if (map.lanes[li].internal && std::find(through.begin(), through.end(), li) == through.end())
+          through.push_back(li);
+    }
+    for (std::size_t li : through) add(li);
+  }
+  return route;
+}
+
+std::size_t RouteLanes::step_at(const Vec2& p, std::size_t from) const {
+  for (const Piece& piece : pieces) {
+    if (piece.step < from) continue;
+    if (distance_to_polyline(piece.centreline, p) <= 0.5 * piece.width + 0.5) return piece.step;
+  }
+  return from;
 }
 
 std::vector<std::string> route_from_positions(const RoadMap& map, const std::vector<Vec2>& positions) {

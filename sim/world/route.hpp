@@ -69,4 +69,30 @@ std::vector<std::string> route_from_positions(const RoadMap& map, const std::vec
 std::vector<std::string> extend_route_straight(const RoadMap& map, std::vector<std::string> route,
                                                double ahead_m);
 
+// The lanes of a navigation route, step by step: step i holds the drivable lanes of edge
+// `edges[i]` and the internal lanes through the junction from edge i to edge i+1 (the ways any
+// lane of edge i reaches edge i+1). The BEV's route channel draws the steps the ego has not yet
+// passed, and `step_at` says which step the ego is on.
+struct RouteLanes {
+  struct Piece {
+    std::size_t lane = 0;  // index into RoadMap::lanes
+    std::size_t step = 0;  // index into edges
+    Polyline centreline;   // the lane's, so that step_at needs no map
+    double width = 0.0;    // m
+  };
+  std::vector<std::string> edges;
+  std::vector<Piece> pieces;  // ordered by step
+
+  bool empty() const { return pieces.empty(); }
+  // The step of the first piece at or after `from` whose lane holds `p` (within half its width
+  // plus 0.5 m of its centreline), or `from` when none does: an ego that leaves its route keeps
+  // the step it last had. A route that passes the same place twice is matched at its earlier
+  // pass, so callers carry `from` forward tick by tick.
+  std::size_t step_at(const Vec2& p, std::size_t from = 0) const;
+};
+
+// The lanes of `edges` (a route, edge ids) on `map`. Throws bevsim::Error naming the first edge
+// that has no drivable lane on the map. An empty route gives empty lanes.
+RouteLanes route_lanes(const RoadMap& map, const std::vector<std::string>& edges);
+
 }  // namespace bevsim

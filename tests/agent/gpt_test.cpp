@@ -33,7 +33,7 @@ Sequence random_sequence(const GptConfig& c, int steps, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   Sequence s;
-  s.bev.resize(c.bev_floats() * steps);
+  s.bev.resize(c.input_floats() * steps);
   for (auto& v : s.bev) v = u(rng);
   s.motion.resize(static_cast<std::size_t>(kGptMotionDim) * steps);
   for (int t = 0; t < steps; ++t) {
@@ -46,10 +46,12 @@ Sequence random_sequence(const GptConfig& c, int steps, unsigned seed) {
 }
 
 // A structured training sequence: a straight road, one actor block moving with t, a signal
-// block that switches, a constant-speed ego. `id` varies position and speed between samples.
+// block that switches, a constant-speed ego, and (for a model with the route channel) the road
+// as its route. `id` varies position and speed between samples.
 GptSample synthetic_sample(const GptConfig& c, int steps, int id) {
   const int H = c.bev_size;
   const std::size_t plane = static_cast<std::size_t>(H) * H;
+  const std::size_t input = c.input_floats();
   auto frame = [&](int t, float* bev) {
     std::fill(bev, bev + 3 * plane, 0.0f);
     for (int v = H / 2 - 6; v < H / 2 + 6; ++v)
@@ -62,14 +64,16 @@ GptSample synthetic_sample(const GptConfig& c, int steps, int id) {
         for (int u = H - 8; u < H - 2; ++u) bev[2 * plane + v * H + u] = 0.3f;  // a signal
   };
   GptSample s;
-  s.bev.resize(3 * plane * steps);
+  s.bev.resize(input * steps);
   s.next_bev.resize(3 * plane * steps);
   s.next_env.resize(plane * steps);
   s.motion.resize(4 * steps);
   s.waypoints.resize(2 * kGptWaypoints * steps);
   const float speed = 4.0f + 2.0f * id;
   for (int t = 0; t < steps; ++t) {
-    frame(t, s.bev.data() + 3 * plane * t);
+    float* in = s.bev.data() + input * t;
+    frame(t, in);
+    for (std::size_t i = 3 * plane; i < input; ++i) in[i] = in[i - 3 * plane] > 0.0f ? 1.0f : 0.0f;
     frame(t + 1, s.next_bev.data() + 3 * plane * t);
     std::copy_n(s.next_bev.data() + 3 * plane * t, plane, s.next_env.data() + plane * t);
     const float speed_t = speed + 0.1f * t;
@@ -134,7 +138,7 @@ TEST(GptModel, CausalMaskHidesTheFuture) {
   const Sequence a = random_sequence(c, T, 3);
   Sequence b = a;
   const Sequence noise = random_sequence(c, T, 4);
-  for (std::size_t i = c.bev_floats() * (t0 + 1); i < b.bev.size(); ++i) b.bev[i] = noise.bev[i];
+  for (std::size_t i = c.input_floats() * (t0 + 1); i < b.bev.size(); ++i) b.bev[i] = noise.bev[i];
   for (std::size_t i = 4 * t0; i < b.motion.size(); ++i) b.motion[i] = noise.motion[i] * 3.0f;
   const GptOutputs oa = model.forward(a.bev.data(), a.motion.data(), T);
   const GptOutputs ob = model.forward(b.bev.data(), b.motion.data(), T);
@@ -162,7 +166,7 @@ TEST(GptModel, KvCacheEqualsFullRecompute) {
   double max_in_window = 0.0, max_sliding = 0.0, max_abs = 0.0;
   for (int t = 0; t < T; ++t) {
     const float* motion = t == 0 ? nullptr : seq.motion.data() + 4 * (t - 1);
-    const auto plan = model.decide(seq.bev.data() + c.bev_floats() * t, motion);
+    const auto plan = model.decide(seq.bev.data() + c.input_floats() * t, motion);
     EXPECT_EQ(model.cached_steps(), std::min(t + 1, K));
     const double d = max_abs_diff(plan.data(), full.waypoints.data() + kPlan * t, kPlan);
     double& worst = t < K ? max_in_window : max_sliding;
@@ -200,7 +204,7 @@ TEST(GptModel, SlidingWindowForgetsOldFrames) {
     std::vector<std::array<float, kPlan>> plans;
     model.reset();
     for (int t = 0; t < T; ++t)
-      plans.push_back(model.decide(s.bev.data() + c.bev_floats() * t,
+      plans.push_back(model.decide(s.bev.data() + c.input_floats() * t,
                                    t == 0 ? nullptr : s.motion.data() + 4 * (t - 1)));
     return plans;
   };

@@ -32,7 +32,7 @@ void BM_GptDecide(benchmark::State& state) {
   const GptConfig c = GptConfig::preset("small");
   GptModel model = GptModel::create(c, GptRuntime{"cpu", 1});
   const int K = c.context_steps;
-  const auto bev = uniform(c.bev_floats(), 1);
+  const auto bev = uniform(c.input_floats(), 1);
   const auto motion = motions(1);
   model.decide(bev.data(), nullptr);
   for (int t = 1; t < K; ++t) model.decide(bev.data(), motion.data());
@@ -50,7 +50,7 @@ void BM_GptDecideNoCache(benchmark::State& state) {
   const GptConfig c = GptConfig::preset("small");
   GptModel model = GptModel::create(c, GptRuntime{"cpu", 1});
   const int K = c.context_steps;
-  const auto bev = uniform(c.bev_floats() * K, 2);
+  const auto bev = uniform(c.input_floats() * K, 2);
   const auto motion = motions(K);
   for (auto _ : state) {
     auto out = model.forward(bev.data(), motion.data(), K);
@@ -66,7 +66,7 @@ void BM_GptTrainStep(benchmark::State& state) {
   std::vector<GptSample> batch;
   for (int i = 0; i < c.batch_size; ++i) {
     GptSample s;
-    s.bev = uniform(c.bev_floats() * K, 10 + i);
+    s.bev = uniform(c.input_floats() * K, 10 + i);
     s.next_bev = uniform(c.bev_floats() * K, 20 + i);
     s.next_env = uniform(c.bev_floats() / 3 * K, 30 + i);
     s.motion = motions(K);

@@ -90,7 +90,7 @@ void write_log(const std::string& path) {
     f.actors.push_back(parked);
     writer.add_frame(f);
   }
-  writer.add_scene({"ego", 0, 79});
+  writer.add_scene({"ego", 0, 79, {"left0A0", "A0right0"}});
   writer.commit_run();
 }
 

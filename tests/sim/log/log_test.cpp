@@ -601,5 +601,67 @@ TEST(LogTypes, ScenesOutsideTheirRunAndMissingFramesAreErrors) {
   EXPECT_NE(msg.find("but 10 are stored; its scenes 1,2 cannot be read"), std::string::npos) << msg;
 }
 
+TEST(LogRoutes, ScenesKeepTheirRoutesThroughReopeningAndAppending) {
+  const std::string path = fresh_path("routes");
+  const Recording a = make_recording(30, 5, 11);
+  const std::vector<std::string> route = {"e1", "-e2", ":J0_0_0x", "e3"};
+  {
+    LogWriter w = LogWriter::open(path);
+    write_run(w, a, {{"ego", 0, 29, route}, {"veh2", 2, 20}});
+  }
+  const auto metas = LogReader::open(path).scenes();
+  ASSERT_EQ(metas.size(), 2u);
+  EXPECT_EQ(metas[0].route, route);
+  EXPECT_TRUE(metas[1].route.empty());
+  EXPECT_EQ(LogReader::open(path).scene(metas[0].id).route, route);
+
+  // A part appended into another log keeps its routes on the renumbered scenes.
+  const std::string main_path = fresh_path("routes_main");
+  {
+    LogWriter w = LogWriter::open(main_path);
+    write_run(w, make_recording(20, 3, 12, 0.0), {{"ego", 0, 19, {"x"}}});
+    w.append_log(path);
+  }
+  const auto merged = LogReader::open(main_path).scenes();
+  ASSERT_EQ(merged.size(), 3u);
+  EXPECT_EQ(merged[0].route, std::vector<std::string>{"x"});
+  EXPECT_EQ(merged[1].route, route);
+  EXPECT_TRUE(merged[2].route.empty());
+}
+
+TEST(LogRoutes, ALogFromBeforeRoutesReadsWithoutThemAndGetsTheTableOnAppend) {
+  const std::string path = fresh_path("routes_old");
+  {
+    LogWriter w = LogWriter::open(path);
+    write_run(w, make_recording(20, 3, 13), {{"ego", 0, 19, {"a"}}});
+  }
+  test::exec_sql(path, "DROP TABLE scene_route");
+  ASSERT_EQ(LogReader::open(path).scenes().size(), 1u);
+  EXPECT_TRUE(LogReader::open(path).scenes()[0].route.empty());
+  {
+    LogWriter w = LogWriter::open(path);  // adds the table, changes nothing else
+    write_run(w, make_recording(20, 3, 14, 0.0), {{"ego", 0, 19, {"b", "c"}}});
+  }
+  const auto metas = LogReader::open(path).scenes();
+  ASSERT_EQ(metas.size(), 2u);
+  EXPECT_TRUE(metas[0].route.empty());
+  EXPECT_EQ(metas[1].route, (std::vector<std::string>{"b", "c"}));
+}
+
+TEST(LogRoutes, BadRoutesAreRefusedOnWriteAndNamedOnRead) {
+  const std::string path = fresh_path("routes_bad");
+  LogWriter w = LogWriter::open(path);
+  const Recording a = make_recording(10, 2, 15);
+  w.begin_run(a.run);
+  for (const Frame& f : a.frames) w.add_frame(f);
+  EXPECT_NE(error_of([&] { w.add_scene({"ego", 0, 9, {"a b"}}); }).find("route edge `a b`"), std::string::npos);
+  EXPECT_NE(error_of([&] { w.add_scene({"ego", 0, 9, {""}}); }).find("route edge ``"), std::string::npos);
+  w.add_scene({"ego", 0, 9, {"a", "b"}});
+  w.commit_run();
+  test::exec_sql(path, "UPDATE scene_route SET edges = 'a  b'");
+  const std::string msg = error_of([&] { LogReader::open(path).scenes(); });
+  EXPECT_NE(msg.find("corrupt log: scene 1: scene_route.edges `a  b`"), std::string::npos) << msg;
+}
+
 }  // namespace
 }  // namespace bevsim
