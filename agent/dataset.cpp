@@ -262,12 +262,12 @@ const RouteChannel& Dataset::route(std::size_t scene) const {
 
 // ---- samples ----
 
-void make_gpt_sample(const std::vector<Frame>& window, int context_steps, BevRasterizer& raster,
-                     GptSample& out, const RouteChannel* route) {
-  const std::size_t k_steps = static_cast<std::size_t>(context_steps);
-  if (context_steps < 1 || window.size() != k_steps + kFutureFrames)
-    throw Error("make_gpt_sample: a window of " + std::to_string(window.size()) +
-                " frames, expected K + 40 = " + std::to_string(context_steps + kFutureFrames));
+namespace {
+
+// Everything of a sample but its waypoints, from window[0..K]: the inputs of frames 0..K-1, the
+// targets of frames 1..K and the motions between them (see the header comment).
+void fill_inputs_and_targets(const std::vector<Frame>& window, std::size_t k_steps, BevRasterizer& raster,
+                             GptSample& out, const RouteChannel* route) {
   const BevConfig& cfg = raster.config();
   const std::size_t plane = static_cast<std::size_t>(cfg.height_px) * cfg.width_px;
   const std::size_t bev_floats = Bev::kChannels * plane;
@@ -284,8 +284,7 @@ void make_gpt_sample(const std::vector<Frame>& window, int context_steps, BevRas
   // next_env is ch0 of that raster: `full` equals env + dyn bit for bit and dyn's ch0 is zero, so
   // ch0 is exactly env(pose) (tests/agent/dataset_test.cpp checks it against env()).
   // One raster of scratch per thread: a fresh 600 kB buffer per sample would be a fresh mapping
-  // (page faults) on every call.
-  // The inputs are drawn in place; frame K (only a target) into the scratch raster.
+  // (page faults) on every call. The inputs are drawn in place; frame K (only a target) into it.
   thread_local Bev scratch;
   static const RouteChannel no_route;
   std::size_t step = 0;  // the ego's route step, followed from the window's first frame
@@ -305,10 +304,22 @@ void make_gpt_sample(const std::vector<Frame>& window, int context_steps, BevRas
       copy_floats(drawn, plane, out.next_env, (r - 1) * plane);
     }
   }
-
   for (std::size_t k = 0; k < k_steps; ++k) {
     const auto motion = ego_motion(window[k].ego, window[k + 1].ego);
     std::copy(motion.begin(), motion.end(), out.motion.begin() + static_cast<long>(k * kGptMotionDim));
+  }
+}
+
+}  // namespace
+
+void make_gpt_sample(const std::vector<Frame>& window, int context_steps, BevRasterizer& raster,
+                     GptSample& out, const RouteChannel* route) {
+  const std::size_t k_steps = static_cast<std::size_t>(context_steps);
+  if (context_steps < 1 || window.size() != k_steps + kFutureFrames)
+    throw Error("make_gpt_sample: a window of " + std::to_string(window.size()) +
+                " frames, expected K + 40 = " + std::to_string(context_steps + kFutureFrames));
+  fill_inputs_and_targets(window, k_steps, raster, out, route);
+  for (std::size_t k = 0; k < k_steps; ++k) {
     // k + 40 <= K - 1 + 40 = the window's last frame, so no waypoint is a repeated last frame.
     const std::vector<Vec2> future = logged_future_ego(window, k);
     float* waypoints = out.waypoints.data() + k * kGptWaypoints * 2;
@@ -317,6 +328,17 @@ void make_gpt_sample(const std::vector<Frame>& window, int context_steps, BevRas
       waypoints[2 * i + 1] = static_cast<float>(future[i].y());
     }
   }
+}
+
+void make_relabelled_sample(const std::vector<Frame>& window, const std::vector<std::array<float, 2 * kGptWaypoints>>& labels,
+                            BevRasterizer& raster, GptSample& out, const RouteChannel* route) {
+  if (window.size() < 2 || labels.size() + 1 != window.size())
+    throw Error("make_relabelled_sample: " + std::to_string(window.size()) + " frames and " +
+                std::to_string(labels.size()) + " labels, expected K + 1 frames and K labels (K >= 1)");
+  const std::size_t k_steps = labels.size();
+  fill_inputs_and_targets(window, k_steps, raster, out, route);
+  for (std::size_t k = 0; k < k_steps; ++k)
+    std::copy(labels[k].begin(), labels[k].end(), out.waypoints.begin() + static_cast<long>(k * kGptWaypoints * 2));
 }
 
 SampleBuilder::SampleBuilder(const Dataset& dataset)

@@ -163,6 +163,14 @@ class Dataset {
 void make_gpt_sample(const std::vector<Frame>& window, int context_steps, BevRasterizer& raster,
                      GptSample& out, const RouteChannel* route = nullptr);
 
+// A sample of a closed-loop rollout (bevsim finetune): `window` holds the K + 1 frames j..j+K as
+// they happened, and labels[k] the decision label at frame j+k (40 waypoints x, y in its ego
+// frame, m; DAgger: what an expert would do from the state the policy itself reached). Inputs,
+// motions (the executed ego motion) and targets are as in make_gpt_sample; the waypoints are the
+// labels. Throws bevsim::Error for K < 1 or counts that do not match.
+void make_relabelled_sample(const std::vector<Frame>& window, const std::vector<std::array<float, 2 * kGptWaypoints>>& labels,
+                            BevRasterizer& raster, GptSample& out, const RouteChannel* route = nullptr);
+
 // Builds samples of one Dataset. Holds its own LogReaders (opened on first use) and its own
 // copies of the rasterizers, so each thread needs one. The Dataset must outlive it.
 class SampleBuilder {

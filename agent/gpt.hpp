@@ -232,6 +232,11 @@ class GptTrainer {
   // the training fields (lr, warm-up, ...) are taken from `config`.
   static GptTrainer resume(const std::string& path, const GptConfig& config,
                            const GptRuntime& runtime = {});
+  // Starts training from the weights of a model file (a checkpoint or a weights-only export):
+  // a fresh optimizer at step 0, the training fields (lr, warm-up, alpha, ...) from `config`,
+  // whose architecture must match the file's (bevsim::Error naming the field otherwise).
+  static GptTrainer from_weights(const std::string& path, const GptConfig& config,
+                                 const GptRuntime& runtime = {});
 
   GptTrainer(GptTrainer&&) noexcept;
   GptTrainer& operator=(GptTrainer&&) noexcept;

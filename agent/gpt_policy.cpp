@@ -39,35 +39,35 @@ std::vector<Vec2> fit_waypoints_cubic(const std::array<float, 2 * kGptWaypoints>
 }
 
 GptPolicy::GptPolicy(const std::string& checkpoint_path, const GptRuntime& runtime)
-    : model_(GptModel::load(checkpoint_path, runtime)) {}
+    : owned_(GptModel::load(checkpoint_path, runtime)), model_(&*owned_) {}
 
 void GptPolicy::begin_run(const RoadMap& map) {
-  rasterizer_.emplace(map, bev_config_for_size(model_.config().bev_size));
-  input_.assign(model_.config().input_floats(), 0.0f);
+  rasterizer_.emplace(map, bev_config_for_size(model_->config().bev_size));
+  input_.assign(model_->config().input_floats(), 0.0f);
   route_ = RouteChannel();
   route_step_ = 0;
   route_set_ = false;
-  model_.reset();
+  model_->reset();
   last_ego_.reset();
 }
 
 Decision GptPolicy::decide(const PolicyInput& input) {
   Decision decision;
   const Frame& now = input.history->back();
-  if (!route_set_ && model_.config().route_channel) {
+  if (!route_set_ && model_->config().route_channel) {
     route_set_ = true;  // once: a route the map cannot draw fails the first decision only
     if (input.ego_route && input.map) route_ = RouteChannel(*input.map, *input.ego_route);
   }
-  draw_model_input(*rasterizer_, route_, route_step_, now, model_.config().input_channels(), input_.data());
+  draw_model_input(*rasterizer_, route_, route_step_, now, model_->config().input_channels(), input_.data());
   // The model takes a_{t-1} exactly when it holds an earlier step. A decision that failed after
   // the model took its step (waypoints that are not finite) still moves last_ego_ on, so that
   // the next tick reports its own cause, not "last_motion is null".
-  const bool has_past = model_.cached_steps() > 0 && last_ego_;
+  const bool has_past = model_->cached_steps() > 0 && last_ego_;
   std::array<float, kGptMotionDim> motion{};
   if (has_past) motion = ego_motion(*last_ego_, now.ego);
   std::array<float, 2 * kGptWaypoints> waypoints;
   try {
-    waypoints = model_.decide(input_.data(), has_past ? motion.data() : nullptr);
+    waypoints = model_->decide(input_.data(), has_past ? motion.data() : nullptr);
   } catch (...) {
     last_ego_ = now.ego;
     throw;

@@ -47,15 +47,19 @@ class GptPolicy final : public Policy {
  public:
   // Loads the checkpoint; throws bevsim::Error naming the file for a missing or bad one.
   explicit GptPolicy(const std::string& checkpoint_path, const GptRuntime& runtime = {});
+  // Decides with a model the caller owns and keeps alive (fine-tuning rolls out the weights it
+  // trains). begin_run resets its KV cache.
+  explicit GptPolicy(GptModel& model) : model_(&model) {}
   std::string name() const override { return "gpt"; }
-  std::string model_hash() const override { return model_.file_hash(); }
+  std::string model_hash() const override { return model_->file_hash(); }
   void begin_run(const RoadMap& map) override;
   Decision decide(const PolicyInput& input) override;
 
-  const GptConfig& config() const { return model_.config(); }
+  const GptConfig& config() const { return model_->config(); }
 
  private:
-  GptModel model_;
+  std::optional<GptModel> owned_;  // the model it loaded, if it loaded one
+  GptModel* model_;
   std::optional<BevRasterizer> rasterizer_;
   std::vector<float> input_;       // the current input, (C, H, W), reused every decision
   RouteChannel route_;

@@ -180,6 +180,17 @@ GptTrainer GptTrainer::resume(const std::string& path, const GptConfig& config,
   return trainer;
 }
 
+GptTrainer GptTrainer::from_weights(const std::string& path, const GptConfig& config,
+                                    const GptRuntime& runtime) {
+  config.validate();
+  GptModel model = GptModel::load(path, runtime, &config);
+  model.impl_->config = config;  // same architecture (checked by load); the training fields of `config`
+  auto impl = std::make_unique<Impl>(std::move(model));
+  impl->runtime = runtime;
+  impl->make_optimizer();
+  return GptTrainer(std::move(impl));
+}
+
 GptLosses GptTrainer::train_step(const std::vector<GptSample>& batch) {
   Impl& m = *impl_;
   validate_gpt_batch(m.config(), batch);

@@ -7,7 +7,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "agent/dataset.hpp"
@@ -16,6 +15,7 @@
 #include "sim/world/io.hpp"
 #include "tools/command.hpp"
 #include "tools/common.hpp"
+#include "tools/training.hpp"
 #include "tools/workers.hpp"
 
 namespace bevsim::tools {
@@ -42,55 +42,7 @@ struct TrainArgs {
   std::string export_path;
 };
 
-// The rest of step `step`'s epoch: an epoch is floor(n / batch) whole batches of a shuffle seeded
-// by (seed + epoch). The order is a pure function of the seed and the step, so a resumed run sees
-// exactly the samples an uninterrupted one would.
-std::vector<agent::SampleRef> order_from(const std::vector<agent::SampleRef>& train, std::uint64_t seed,
-                                         std::int64_t step, int batch) {
-  const std::int64_t steps_per_epoch = static_cast<std::int64_t>(train.size()) / batch;
-  const std::int64_t epoch = step / steps_per_epoch, offset = (step % steps_per_epoch) * batch;
-  std::vector<agent::SampleRef> order = agent::shuffled(train, seed + static_cast<std::uint64_t>(epoch));
-  order.resize(static_cast<std::size_t>(steps_per_epoch * batch));
-  order.erase(order.begin(), order.begin() + offset);
-  return order;
-}
-
-// Temporary files `<path>.tmp.<pid>` that write_file_atomic leaves when its process is killed
-// mid-write (a checkpoint takes a while to write): removed when that process is dead.
-void remove_stale_temporaries(const std::string& path) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const std::string prefix = fs::path(atomic_temporary_prefix(path)).filename().string();
-  std::vector<fs::path> stale;
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    const std::string pid = name.substr(prefix.size());
-    if (pid.empty() || pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string::npos) continue;
-    if (!process_alive(std::stoi(pid))) stale.push_back(it->path());
-  }
-  for (const fs::path& p : stale) {
-    std::error_code rm;
-    if (fs::remove(p, rm)) std::printf("train: removed %s, left by a killed train\n", p.string().c_str());
-  }
-}
-
 constexpr const char* kCurvesHeader = "step,split,total,decision_mse,prediction_mse,lr,samples_per_s";
-
-// The curves of a resumed run: the rows up to the checkpoint's step, as an uninterrupted run
-// would have them (a killed run may have logged steps after its last checkpoint).
-void truncate_curves(const std::string& csv_path, std::int64_t step) {
-  std::istringstream in(read_file(csv_path));
-  std::string line, kept = std::string(kCurvesHeader) + "\n";
-  while (std::getline(in, line)) {
-    char* end = nullptr;
-    const long long row_step = std::strtoll(line.c_str(), &end, 10);
-    if (end != line.c_str() && *end == ',' && row_step <= step) kept += line + "\n";
-  }
-  write_file_atomic(csv_path, kept);
-}
 
 // The curves of model.pt are model.train.csv. --out must end in .pt so that two checkpoints never
 // share a curves file (model.pt and model.ckpt would both have written model.train.csv).
@@ -114,7 +66,7 @@ int train_command(const TrainArgs& args) {
   if (!args.export_path.empty()) prepare_output_file(args.export_path, "--export");
   const std::string csv_path = curves_path(args.out);
   for (const std::string& path : {args.out, csv_path, args.export_path})
-    if (!path.empty()) remove_stale_temporaries(path);
+    if (!path.empty()) remove_stale_temporaries(path, "train");
 
   agent::GptConfig config = args.config.empty() ? agent::GptConfig::preset(args.preset)
                                                 : agent::load_gpt_config(args.config);
@@ -146,7 +98,7 @@ int train_command(const TrainArgs& args) {
   if (resuming) std::printf("train: resuming %s at step %lld\n", args.out.c_str(), static_cast<long long>(trainer.step()));
 
   const bool csv_exists = resuming && std::filesystem::exists(csv_path);
-  if (csv_exists) truncate_curves(csv_path, trainer.step());
+  if (csv_exists) truncate_curves(csv_path, kCurvesHeader, trainer.step());
   std::ofstream csv(csv_path, resuming ? std::ios::app : std::ios::trunc);
   if (!csv) throw Error(csv_path + ": cannot write the training log");
   if (!csv_exists) csv << kCurvesHeader << "\n";

@@ -49,7 +49,7 @@ CLI::Validator number_validator(const std::string& range, std::function<bool(dou
 }
 
 // A command line names commands before any option: the first word that is not an option must be
-// a command of the app reached so far (`bevsim finetune --help` would otherwise print the main
+// a command of the app reached so far (`bevsim fine-tune --help` would otherwise print the main
 // help and exit 0). Only apps without positionals and without value options are walked, so a
 // word there cannot be an option's value.
 std::string unknown_command(const CLI::App& app, int argc, char** argv) {

@@ -124,7 +124,7 @@ std::vector<Case> cases() {
   // Each case: name, command line, exit code, message fragments[, files to write[, set-up]].
   std::vector<Case> c = {
       // ---- the command line -------------------------------------------------------------------
-      {"UnknownCommandHelp", "finetune --help", 2, {"unknown command `bevsim finetune`", "run"}},
+      {"UnknownCommandHelp", "fine-tune --help", 2, {"unknown command `bevsim fine-tune`", "run"}},
       {"UnknownCommand", "frobnicate x", 2, {"unknown command `bevsim frobnicate`"}},
       {"UnknownLogsCommand", "logs frob x.db", 2, {"unknown command `bevsim logs frob`", "info"}},
       {"NoCommand", "", 2, {"subcommand"}},
@@ -1080,6 +1080,37 @@ std::vector<Case> cases() {
        "train --data {dir}/l.db --preset tiny --out {dir}/m.ckpt --steps 1",
        2,
        {"--out: `{dir}/m.ckpt` does not end in .pt"}},
+      {"FinetuneMixWithoutData",
+       "finetune --model {root}/agent/models/bevgpt-small.pt --suite {fx}/scenario.yaml --out {dir}/m.pt",
+       2,
+       {"--mix 0.5 takes pre-training samples from --data"}},
+      {"FinetuneModelMissing",
+       "finetune --model {dir}/none.pt --suite {fx}/scenario.yaml --mix 0 --out {dir}/m.pt",
+       2,
+       {"{dir}/none.pt"}},
+      {"FinetuneUnknownObjective",
+       "finetune --model {root}/agent/models/bevgpt-small.pt --suite {fx}/scenario.yaml --objective best --out {dir}/m.pt",
+       2,
+       {"--objective", "best"}},
+      {"FinetuneOutIsTheModel",
+       "finetune --model {dir}/m.pt --suite {fx}/scenario.yaml --mix 0 --out {dir}/m.pt",
+       2,
+       {"--out: {dir}/m.pt is also --model ({dir}/m.pt)"}},
+      {"FinetuneOldLogForARouteModel",
+       "finetune --model {dir}/tiny.pt --suite {fx}/scenario.yaml --data {dir}/l.db --out {dir}/m.pt",
+       2,
+       {"{dir}/l.db: scene 1", "has no route"},
+       {},
+       [](const std::string& dir) {
+         // A route model trained on the log while it had its routes, then the routes dropped (a
+         // log recorded before they were stored).
+         write_log(dir + "/l.db");
+         ASSERT_EQ(bevsim::test::run_bevsim("train --data " + dir + "/l.db --preset tiny --steps 1 --val-samples 0 --out " + dir +
+                                  "/pre.pt --export " + dir + "/tiny.pt",
+                              dir + "/train.log"),
+                   0);
+         exec_sql(dir + "/l.db", "DROP TABLE scene_route");
+       }},
       {"TrainOutOnlyPt",
        "train --data {dir}/l.db --preset tiny --out {dir}/.pt --steps 1",
        2,

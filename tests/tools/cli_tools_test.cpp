@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
+#include <sstream>
+#include <vector>
 
 #include "sim/world/io.hpp"
 #include "tests/tools/cli_support.hpp"
@@ -315,6 +317,80 @@ TEST(CliEvalOpen, MaxSamplesIsASeededSampleAcrossScenes) {
 }
 
 #ifdef BEVSIM_HAVE_GPT
+// The rows of a finetune curves file of one kind ("rollout" or "eval"), as their CSV fields.
+std::vector<std::vector<std::string>> finetune_rows(const std::string& csv, const std::string& kind) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(bevsim::read_file(csv));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::stringstream ls(line);
+    std::string f;
+    while (std::getline(ls, f, ',')) fields.push_back(f);
+    if (fields.size() > 1 && fields[1] == kind) rows.push_back(fields);
+  }
+  return rows;
+}
+
+TEST(CliFinetune, ResumeIsBitExactAndEveryStepIsAClosedLoopRolloutInTheCurves) {
+  const std::string db = recorded_log();
+  const std::string start = tmp("ft/start.pt");
+  ASSERT_EQ(run_bevsim("train --data " + db + " --preset tiny --steps 2 --val-samples 0 --out " + tmp("ft/pre.pt") +
+                           " --export " + start,
+                       start + ".log"),
+            0)
+      << bevsim::read_file(start + ".log");
+  const std::string suite = kRoot + "/scenarios/redlight_queue/redlight_queue.yaml";
+  const std::string common = "finetune --model " + start + " --suite " + suite + " --data " + db +
+                             " --rollout-s 3 --updates 2 --save-every 1000";
+  const std::string a = tmp("ft/a.pt"), b = tmp("ft/b.pt");
+  ASSERT_EQ(run_bevsim(common + " --eval-every 2 --out " + a + " --steps 4 --export " + tmp("ft/a_w.pt"), a + ".log"), 0)
+      << bevsim::read_file(a + ".log");
+  ASSERT_EQ(run_bevsim(common + " --eval-every 2 --out " + b + " --steps 2", b + ".log"), 0) << bevsim::read_file(b + ".log");
+  ASSERT_EQ(run_bevsim(common + " --eval-every 2 --out " + b + " --steps 4 --resume --export " + tmp("ft/b_w.pt"), b + ".2.log"), 0)
+      << bevsim::read_file(b + ".2.log");
+  EXPECT_NE(bevsim::read_file(b + ".2.log").find("resuming " + b + " at step 2"), std::string::npos);
+  EXPECT_EQ(bevsim::read_file(tmp("ft/a_w.pt")), bevsim::read_file(tmp("ft/b_w.pt"))) << "resumed weights differ";
+  EXPECT_NE(bevsim::read_file(tmp("ft/a_w.pt")), bevsim::read_file(start)) << "fine-tuning changed nothing";
+  // The progress line names the step, the scenario and an ETA.
+  EXPECT_NE(bevsim::read_file(a + ".log").find("finetune: step 3/4  redlight_queue seed 3"), std::string::npos)
+      << bevsim::read_file(a + ".log");
+  EXPECT_NE(bevsim::read_file(a + ".log").find("ETA"), std::string::npos);
+  // One rollout row per step, the same in the resumed curves; each a scored closed-loop run with
+  // rollout samples and finite losses; eval rows at steps 0, 2 and 4.
+  const auto rows_a = finetune_rows(tmp("ft/a.finetune.csv"), "rollout");
+  const auto rows_b = finetune_rows(tmp("ft/b.finetune.csv"), "rollout");
+  ASSERT_EQ(rows_a.size(), 4u) << bevsim::read_file(tmp("ft/a.finetune.csv"));
+  EXPECT_EQ(rows_a, rows_b);
+  for (std::size_t i = 0; i < rows_a.size(); ++i) {
+    const auto& r = rows_a[i];
+    ASSERT_EQ(r.size(), 14u);
+    EXPECT_EQ(std::stol(r[0]), static_cast<long>(i + 1));
+    EXPECT_EQ(r[4], "ok");
+    EXPECT_EQ(std::stol(r[5]), 30);        // 3 s of 0.1 s ticks
+    EXPECT_FALSE(r[6].empty());            // CR
+    EXPECT_GT(std::stol(r[12]), 0);        // samples from the rollout
+    EXPECT_GT(std::stod(r[9]), 0.0);       // total loss
+  }
+  // Each pass over the one-scenario suite adds 1 to its seed.
+  EXPECT_EQ(rows_a[0][3], "1");
+  EXPECT_EQ(rows_a[1][3], "2");
+  std::vector<std::string> eval_steps;
+  for (const auto& r : finetune_rows(tmp("ft/a.finetune.csv"), "eval")) eval_steps.push_back(r[0]);
+  EXPECT_EQ(eval_steps, (std::vector<std::string>{"0", "2", "4"}));
+  // --objective prediction trains the paper's loss alone: total = 100 x prediction MSE.
+  const std::string p = tmp("ft/p.pt");
+  ASSERT_EQ(run_bevsim(common + " --out " + p + " --steps 1 --objective prediction --eval-every 0", p + ".log"), 0)
+      << bevsim::read_file(p + ".log");
+  const auto rows_p = finetune_rows(tmp("ft/p.finetune.csv"), "rollout");
+  ASSERT_EQ(rows_p.size(), 1u);
+  EXPECT_NEAR(std::stod(rows_p[0][9]), 100.0 * std::stod(rows_p[0][11]), 1e-4 * std::stod(rows_p[0][9]));
+  // The fine-tuned weights drive: a closed-loop run with them is scored.
+  const std::string run = tmp("ft/run");
+  ASSERT_EQ(run_bevsim("run " + suite + " --duration 2 --policy gpt:" + tmp("ft/a_w.pt") + " --out " + run, run + ".log"), 0)
+      << bevsim::read_file(run + ".log");
+}
+
 TEST(CliTrain, ResumeContinuesExactlyAsAnUninterruptedRun) {
   const std::string db = recorded_log();
   const std::string a = tmp("train-a/model.pt"), b = tmp("train-b/model.pt");

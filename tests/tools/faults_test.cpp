@@ -373,6 +373,51 @@ TEST(Faults, TrainSigkillLeavesTheLastCheckpointAndResumeKeepsOneRowPerStep) {
   EXPECT_EQ(leftovers(tmp("kill")), std::vector<std::string>{}) << "train removes a killed write's temporary file";
 }
 
+// finetune: SIGINT during a long run stops after the step in progress, saves a checkpoint at
+// that step, exits 0 and leaves nothing behind; --resume continues with one rollout row per step.
+TEST(Faults, FinetuneSigintSavesACheckpointExitsZeroAndResumes) {
+  const std::string data = train_log(), dir = tmp("ft-int"), log = tmp("ft-int.log");
+  fs::remove_all(dir);
+  const std::string start = dir + "/start.pt", model = dir + "/model.pt";
+  ASSERT_EQ(run_bevsim("train --data " + data + kTrainArgs + " --steps 1 --out " + dir + "/pre.pt --export " + start,
+                       log + ".0"),
+            0)
+      << read_file(log + ".0");
+  const std::string suite = kRoot + "/scenarios/redlight_queue/redlight_queue.yaml";
+  const pid_t pid = spawn_bevsim({"finetune", "--model", start, "--suite", suite, "--data", data, "--rollout-s", "2",
+                                  "--updates", "1", "--eval-every", "0", "--save-every", "1000", "--steps", "100000",
+                                  "--out", model},
+                                 log);
+  ASSERT_TRUE(wait_until([&] { return log_has(log, "finetune: step 2/"); }, 120.0)) << read_file(log);
+  ::kill(pid, SIGINT);
+  const int status = reap(pid, 60.0);
+  ASSERT_TRUE(WIFEXITED(status)) << read_file(log);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << read_file(log);
+  EXPECT_TRUE(log_has(log, "stopped by Interrupt at step")) << read_file(log);
+  auto rollout_rows = [&] {
+    std::vector<long> steps;
+    std::istringstream in(read_file(dir + "/model.finetune.csv"));
+    std::string line;
+    while (std::getline(in, line))
+      if (line.find(",rollout,") != std::string::npos) steps.push_back(std::stol(line));
+    return steps;
+  };
+  const std::vector<long> rows = rollout_rows();
+  ASSERT_FALSE(rows.empty());
+  const long stopped_at = rows.back();
+  EXPECT_EQ(rows, one_to(stopped_at));
+  EXPECT_TRUE(log_has(log, "saved " + model + " at step " + std::to_string(stopped_at))) << read_file(log);
+  EXPECT_EQ(leftovers(dir), std::vector<std::string>{});
+  const std::string more = std::to_string(stopped_at + 1);
+  ASSERT_EQ(run_bevsim("finetune --model " + start + " --suite " + suite + " --data " + data +
+                           " --rollout-s 2 --updates 1 --eval-every 0 --steps " + more + " --resume --out " + model,
+                       log + ".2"),
+            0)
+      << read_file(log + ".2");
+  EXPECT_TRUE(log_has(log + ".2", "resuming " + model + " at step " + std::to_string(stopped_at))) << read_file(log + ".2");
+  EXPECT_EQ(rollout_rows(), one_to(stopped_at + 1));
+}
+
 #endif  // BEVSIM_HAVE_GPT
 
 // The files of a folder (recursively) with their contents.
