@@ -37,6 +37,7 @@
 #include "tools/command.hpp"
 #include "tools/common.hpp"
 #include "tools/training.hpp"
+#include "tools/training_run.hpp"
 #include "tools/workers.hpp"
 
 namespace bevsim::tools {
@@ -329,28 +330,9 @@ int finetune_command(const FinetuneArgs& args) {
     if (args.eval_every > 0 && step % args.eval_every == 0) evaluate();
   }
   if (!stopped_by) stopped_by = StopSignals::received();
-  if (stopped_by && step == start_step) {
-    std::printf("finetune: stopped by %s before a step was trained; %s is unchanged\n", ::strsignal(stopped_by),
-                args.out.c_str());
-    return 0;
-  }
-  trainer.save(args.out);
-  std::printf("finetune: saved %s at step %lld; curves in %s\n", args.out.c_str(), static_cast<long long>(step),
-              csv_path.c_str());
-  if (stopped_by) {
-    std::printf("finetune: stopped by %s at step %lld of %ld; `--resume` continues from there%s\n",
-                ::strsignal(stopped_by), static_cast<long long>(step), args.steps,
-                args.export_path.empty() ? "" : " (no --export was written)");
-    return 0;
-  }
-  if (!args.export_path.empty()) {
-    trainer.save(args.export_path, /*with_training_state=*/false);
-    std::printf("finetune: exported the weights to %s\n", args.export_path.c_str());
-  }
-  return 0;
+  return finish_training_run(trainer, "finetune", step, start_step, args.steps, stopped_by, args.out, csv_path,
+                             args.export_path);
 }
-
-constexpr long long kMaxSteps = 1000000000000LL;
 
 const char* const kFinetuneFooter =
     "Each step rolls the current weights out closed loop on the next scenario of the suite (round\n"
@@ -379,12 +361,7 @@ const CommandRegistration registration(
       app.add_option("--model,-m", args->model, "the model to start from (a checkpoint or an --export)")->required();
       app.add_option("--suite,-s", args->suite, "scenario suite (or one scenario) to roll out on")->required();
       app.add_option("--out,-o", args->out, "checkpoint NAME.pt (written atomically; curves go to NAME.finetune.csv)")
-          ->check(CLI::Validator(
-              [](const std::string& out) {
-                const bool pt = out.size() > 3 && out.compare(out.size() - 3, 3, ".pt") == 0 && out[out.size() - 4] != '/';
-                return pt ? std::string() : "`" + out + "` does not end in .pt (its curves go to NAME.finetune.csv)";
-              },
-              "NAME.pt"))
+          ->check(checkpoint_path_validator(".finetune.csv"))
           ->capture_default_str();
       app.add_option("--data,-d", args->data, "pre-training logs (bevsim record) to mix in, comma-separated");
       app.add_option("--steps", args->steps, "fine-tune until this step (one rollout each)")

@@ -16,6 +16,7 @@
 #include "tools/command.hpp"
 #include "tools/common.hpp"
 #include "tools/training.hpp"
+#include "tools/training_run.hpp"
 #include "tools/workers.hpp"
 
 namespace bevsim::tools {
@@ -183,29 +184,9 @@ int train_command(const TrainArgs& args) {
     if (step % args.save_every == 0) trainer.save(args.out);
   }
   if (!stopped_by) stopped_by = StopSignals::received();
-  if (stopped_by && trainer.step() == start_step) {
-    std::printf("train: stopped by %s before a step was trained; %s is unchanged\n", ::strsignal(stopped_by),
-                args.out.c_str());
-    return 0;
-  }
-  trainer.save(args.out);
-  std::printf("train: saved %s at step %lld; curves in %s\n", args.out.c_str(),
-              static_cast<long long>(trainer.step()), csv_path.c_str());
-  if (stopped_by) {
-    std::printf("train: stopped by %s at step %lld of %ld; `--resume` continues from there%s\n",
-                ::strsignal(stopped_by), static_cast<long long>(trainer.step()), args.steps,
-                args.export_path.empty() ? "" : " (no --export was written)");
-    return 0;
-  }
-  if (!args.export_path.empty()) {
-    trainer.save(args.export_path, /*with_training_state=*/false);
-    std::printf("train: exported the weights to %s\n", args.export_path.c_str());
-  }
-  return 0;
+  return finish_training_run(trainer, "train", trainer.step(), start_step, args.steps, stopped_by, args.out, csv_path,
+                             args.export_path);
 }
-
-// The largest --steps (and --*-every) accepted: far beyond any run, far below overflow.
-constexpr long long kMaxSteps = 1000000000000LL;
 
 const char* const kTrainFooter =
     "SIGINT or SIGTERM stops at the next step: train saves a checkpoint, prints the step and exits 0\n"
@@ -225,12 +206,7 @@ const CommandRegistration registration(
       app.add_option("--config", args->config, "model YAML: `preset:` plus overrides of any field")
           ->excludes(preset);
       app.add_option("--out,-o", args->out, "checkpoint NAME.pt (written atomically; curves go to NAME.train.csv)")
-          ->check(CLI::Validator(
-              [](const std::string& out) {
-                const bool pt = out.size() > 3 && out.compare(out.size() - 3, 3, ".pt") == 0 && out[out.size() - 4] != '/';
-                return pt ? std::string() : "`" + out + "` does not end in .pt (its curves go to NAME.train.csv)";
-              },
-              "NAME.pt"))
+          ->check(checkpoint_path_validator(".train.csv"))
           ->capture_default_str();
       app.add_option("--steps", args->steps, "train until this optimizer step")
           ->check(int_range(1, kMaxSteps))->capture_default_str();

@@ -94,6 +94,24 @@ TEST(GptConfig, YamlErrorsGiveFileLineFieldWhy) {
   EXPECT_THROW(load_gpt_config("/nonexistent/model.yaml"), Error);
 }
 
+TEST(GptConfig, RouteChannelInPresetsAndOldCheckpointsReadThree) {
+  EXPECT_EQ(GptConfig::preset("tiny").input_channels(), 4);
+  EXPECT_EQ(GptConfig::preset("small").input_channels(), 4);
+  EXPECT_EQ(GptConfig::preset("paper").input_channels(), 3);  // the paper's layout
+  const GptConfig small = GptConfig::preset("small");
+  EXPECT_EQ(small.input_floats(), 4u * 224 * 224);
+  EXPECT_EQ(small.bev_floats(), 3u * 224 * 224);  // the raster and the targets keep 3
+  // A checkpoint written before the field existed reads the paper's three channels.
+  nlohmann::json j = nlohmann::json::parse(gpt_config_to_json(small));
+  j.erase("route_channel");
+  const GptConfig old = gpt_config_from_json(j.dump(), "old.pt");
+  EXPECT_EQ(old.route_channel, 0);
+  EXPECT_EQ(old.input_channels(), 3);
+  EXPECT_EQ(*old.architecture_mismatch(small), "route_channel: 0 vs 1");
+  j["route_channel"] = 2;
+  EXPECT_THROW(gpt_config_from_json(j.dump(), "bad.pt"), Error);
+}
+
 TEST(GptConfig, JsonRoundTripAndMismatch) {
   GptConfig c = GptConfig::preset("small");
   c.seed = 123;
