@@ -64,9 +64,6 @@ struct FinetuneArgs {
   std::string export_path;
 };
 
-constexpr const char* kCurvesHeader =
-    "step,kind,scenario,seed,status,ticks,cr,orda,progress_m,total,decision_mse,prediction_mse,rollout_samples,lr";
-
 std::string curves_path(const std::string& out) {
   return out.substr(0, out.size() - std::char_traits<char>::length(".pt")) + ".finetune.csv";
 }
@@ -222,10 +219,10 @@ int finetune_command(const FinetuneArgs& args) {
   if (resuming) std::printf("finetune: resuming %s at step %lld\n", args.out.c_str(), static_cast<long long>(step));
 
   const bool csv_exists = resuming && std::filesystem::exists(csv_path);
-  if (csv_exists) truncate_curves(csv_path, kCurvesHeader, step);
+  if (csv_exists) truncate_curves(csv_path, kFinetuneCurvesHeader, step);
   std::ofstream csv(csv_path, resuming ? std::ios::app : std::ios::trunc);
   if (!csv) throw Error(csv_path + ": cannot write the fine-tuning curves");
-  if (!csv_exists) csv << kCurvesHeader << "\n";
+  if (!csv_exists) csv << kFinetuneCurvesHeader << "\n";
   auto row = [&](std::int64_t at, const char* kind, const ScenarioResult& r, const agent::GptLosses* l, std::size_t samples) {
     auto num = [](double v) { return std::isfinite(v) ? std::to_string(v) : std::string(); };
     csv << at << "," << kind << "," << r.name << "," << r.seed << "," << r.status << "," << r.ticks << ","

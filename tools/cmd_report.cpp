@@ -32,7 +32,7 @@ ScenarioSet scenario_set(const ReportInput& in) {
 std::vector<std::string> check_same_scenarios(const std::vector<std::string>& all_paths, bool allow) {
   std::vector<std::string> paths;  // the results files; prediction files have no scenario rows
   for (const std::string& path : all_paths)
-    if (!is_prediction_file(path)) paths.push_back(path);
+    if (!is_prediction_file(path) && !is_curves_file(path)) paths.push_back(path);
   std::vector<ScenarioSet> sets;
   for (const std::string& path : paths) sets.push_back(scenario_set(load_report_input(path)));
   std::vector<std::string> notes;
@@ -91,7 +91,9 @@ const CommandRegistration registration(
       app.add_option("results", args->results,
                      "results.json files (one per policy), written by `bevsim run` "
                      "or `bevsim eval-open`, all over the same scenarios; and prediction.json files of "
-                     "`bevsim predict` (a section each: IoU/MSE versus horizon and strips)")
+                     "`bevsim predict` (a section each: IoU/MSE versus horizon and strips); and curves files "
+                     "NAME.train.csv of `bevsim train` and NAME.finetune.csv of `bevsim finetune` (a section "
+                     "each: losses and closed-loop CR/ORda/progress versus step)")
           ->required();
       app.add_option("--out,-o", args->options.out_dir, "output folder")->required();
       app.add_option("--label", args->options.labels,

@@ -43,8 +43,6 @@ struct TrainArgs {
   std::string export_path;
 };
 
-constexpr const char* kCurvesHeader = "step,split,total,decision_mse,prediction_mse,lr,samples_per_s";
-
 // The curves of model.pt are model.train.csv. --out must end in .pt so that two checkpoints never
 // share a curves file (model.pt and model.ckpt would both have written model.train.csv).
 std::string curves_path(const std::string& out) {
@@ -99,10 +97,10 @@ int train_command(const TrainArgs& args) {
   if (resuming) std::printf("train: resuming %s at step %lld\n", args.out.c_str(), static_cast<long long>(trainer.step()));
 
   const bool csv_exists = resuming && std::filesystem::exists(csv_path);
-  if (csv_exists) truncate_curves(csv_path, kCurvesHeader, trainer.step());
+  if (csv_exists) truncate_curves(csv_path, kTrainCurvesHeader, trainer.step());
   std::ofstream csv(csv_path, resuming ? std::ios::app : std::ios::trunc);
   if (!csv) throw Error(csv_path + ": cannot write the training log");
-  if (!csv_exists) csv << kCurvesHeader << "\n";
+  if (!csv_exists) csv << kTrainCurvesHeader << "\n";
 
   // A fixed validation subset, the same at every evaluation.
   std::vector<agent::GptSample> val_batch;

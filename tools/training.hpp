@@ -11,6 +11,11 @@
 
 namespace bevsim::tools {
 
+// The first lines of the curves files, which `bevsim report` also reads (tools/report/).
+inline constexpr const char* kTrainCurvesHeader = "step,split,total,decision_mse,prediction_mse,lr,samples_per_s";
+inline constexpr const char* kFinetuneCurvesHeader =
+    "step,kind,scenario,seed,status,ticks,cr,orda,progress_m,total,decision_mse,prediction_mse,rollout_samples,lr";
+
 // The rest of step `step`'s epoch: an epoch is floor(n / batch) whole batches of a shuffle seeded
 // by (seed + epoch). The order is a pure function of the seed and the step.
 std::vector<agent::SampleRef> order_from(const std::vector<agent::SampleRef>& samples, std::uint64_t seed,

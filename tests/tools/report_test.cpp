@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -417,6 +418,74 @@ TEST(Report, PredictionFilesGetASectionWithTablePlotsAndStrips) {
   bool colon = false;
   for (const auto& s : bevsim::tools::load_report_input(eval).scenarios) colon = colon || s.name == "merge:ego";
   EXPECT_TRUE(colon) << doc;
+}
+
+TEST(ReportCurves, TrainAndFinetuneCurvesBecomePlotsOfTheirSeries) {
+  const std::string dir = tmp("curves");
+  fs::create_directories(dir);
+  const std::string train = dir + "/m.train.csv", finetune = dir + "/m2.finetune.csv";
+  std::ofstream(train) << "step,split,total,decision_mse,prediction_mse,lr,samples_per_s\n"
+                       << "0,val,1.0,0.5,0.02,0.001,\n"
+                       << "10,train,0.8,0.4,0.01,0.001,12.5\n"
+                       << "20,train,0.6,0.3,0.008,0.001,12.0\n"
+                       << "20,val,0.7,0.35,0.009,0.001,\n";
+  std::ofstream(finetune)
+      << "step,kind,scenario,seed,status,ticks,cr,orda,progress_m,total,decision_mse,prediction_mse,rollout_samples,lr\n"
+      << "0,eval,a,1,ok,300,1.0,0.0,100.0,,,,0,0.0001\n"
+      << "0,eval,b,1,ok,300,0.0,1.0,200.0,,,,0,0.0001\n"
+      << "0,eval,c,1,failed,0,,,,,,,0,0.0001\n"
+      << "1,rollout,a,1,ok,300,0.0,0.0,90.0,0.3,0.05,0.002,16,0.0001\n"
+      << "2,rollout,b,1,ok,300,1.0,0.0,80.0,0.4,0.07,0.004,16,0.0001\n"
+      << "2,eval,a,1,ok,300,0.0,0.0,120.0,,,,0,0.0001\n"
+      << "2,eval,b,1,ok,300,0.0,0.0,220.0,,,,0,0.0001\n";
+  ASSERT_TRUE(bevsim::tools::is_curves_file(train));
+  ASSERT_TRUE(bevsim::tools::is_curves_file(finetune));
+  EXPECT_FALSE(bevsim::tools::is_curves_file(kIdm));
+
+  using Points = std::vector<std::pair<double, double>>;
+  const bevsim::tools::CurvesInput t = bevsim::tools::load_curves_input(train);
+  EXPECT_EQ(t.kind, "train");
+  ASSERT_EQ(t.plots.size(), 2u);
+  EXPECT_EQ(t.plots[0].series[0].points, (Points{{10, 0.4}, {20, 0.3}}));  // decision, train
+  EXPECT_EQ(t.plots[0].series[1].points, (Points{{0, 0.5}, {20, 0.35}}));  // decision, val
+  EXPECT_EQ(t.plots[1].series[1].points, (Points{{0, 0.02}, {20, 0.009}}));
+
+  const bevsim::tools::CurvesInput f = bevsim::tools::load_curves_input(finetune);
+  EXPECT_EQ(f.kind, "finetune");
+  ASSERT_EQ(f.plots.size(), 3u);
+  // Evaluations: the mean over the scenarios that were scored (the failed one has no value).
+  EXPECT_EQ(f.plots[0].series[0].points, (Points{{0, 0.5}, {2, 0.0}}));  // CR
+  EXPECT_EQ(f.plots[0].series[1].points, (Points{{0, 0.5}, {2, 0.0}}));  // ORda
+  EXPECT_EQ(f.plots[1].series[0].points, (Points{{0, 150.0}, {2, 170.0}}));
+  // Rollout losses; prediction MSE drawn x 100.
+  EXPECT_EQ(f.plots[2].series[0].points, (Points{{1, 0.05}, {2, 0.07}}));
+  ASSERT_EQ(f.plots[2].series[1].points.size(), 2u);
+  EXPECT_DOUBLE_EQ(f.plots[2].series[1].points[1].second, 0.4);
+
+  // A report with them has a training-curves section with one 640 x 380 plot per curve plot.
+  bevsim::tools::ReportOptions options;
+  options.out_dir = tmp("curves-report");
+  options.draw_maps = false;
+  bevsim::tools::write_report({kIdm, train, finetune}, options);
+  const std::string md = bevsim::read_file(options.out_dir + "/report.md");
+  EXPECT_NE(md.find("## Training curves"), std::string::npos) << md;
+  EXPECT_NE(md.find("![decision MSE ((10 m)^2)](plots/curves-1-1.png)"), std::string::npos) << md;
+  EXPECT_NE(md.find("(plots/curves-2-3.png)"), std::string::npos) << md;
+  const cv::Mat plot = cv::imread(options.out_dir + "/plots/curves-2-1.png");
+  EXPECT_EQ(plot.cols, 640);
+  EXPECT_EQ(plot.rows, 380);
+  const auto report = nlohmann::json::parse(bevsim::read_file(options.out_dir + "/report.json"));
+  ASSERT_EQ(report["curves"].size(), 2u);
+  EXPECT_EQ(report["curves"][1]["kind"], "finetune");
+  EXPECT_EQ(report["curves"][1]["plots"].size(), 3u);
+
+  // Bad rows name the file, the line and the field.
+  std::ofstream(train, std::ios::app) << "30,train,0.5,abc,0.007,0.001,11.0\n";
+  std::string msg = error_of([&] { bevsim::tools::load_curves_input(train); });
+  EXPECT_NE(msg.find(train + ":6: decision_mse: `abc` is not a finite number"), std::string::npos) << msg;
+  std::ofstream(finetune, std::ios::app) << "3,rollout,a\n";
+  msg = error_of([&] { bevsim::tools::load_curves_input(finetune); });
+  EXPECT_NE(msg.find(finetune + ":9: 3 fields, expected 14"), std::string::npos) << msg;
 }
 
 }  // namespace

@@ -77,10 +77,23 @@ void prediction_html(std::ostringstream& h, const std::vector<PredictionSection>
   }
 }
 
+void curves_html(std::ostringstream& h, const std::vector<CurvesSection>& curves) {
+  if (curves.empty()) return;
+  h << "<h2 id=\"curves\">Training curves</h2>\n<p class=\"note\">" << markup_escape(kCurvesNote) << "</p>\n";
+  for (const CurvesSection& c : curves) {
+    h << "<h3><code>" << markup_escape(c.input.path) << "</code> (" << markup_escape(c.input.kind)
+      << ")</h3>\n<div class=\"plots\">\n";
+    for (const Plot& plot : c.plots)
+      h << "<figure>" << img_tag(plot.png, plot.metric) << "<figcaption>" << markup_escape(plot.metric)
+        << "</figcaption></figure>\n";
+    h << "</div>\n";
+  }
+}
+
 }  // namespace
 
 std::string html(const std::vector<ReportInput>& inputs, const std::vector<PredictionSection>& predictions,
-                 const PaperTable& table, const std::vector<Plot>& plots,
+                 const std::vector<CurvesSection>& curves, const PaperTable& table, const std::vector<Plot>& plots,
                  const std::vector<ScenarioGroup>& groups, const std::vector<std::string>& notes) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>bevsim report: "
@@ -146,6 +159,7 @@ std::string html(const std::vector<ReportInput>& inputs, const std::vector<Predi
   }
 
   prediction_html(h, predictions);
+  curves_html(h, curves);
   const std::vector<std::string> columns = scenario_columns(inputs);
   h << "<h2 id=\"scenarios\">Scenarios</h2>\n<table id=\"scenario-table\">\n<thead><tr><th>Scenario</th><th>Seed</th>"
        "<th>Policy</th><th>Status</th><th>distance (m)</th><th>collisions</th>";

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -14,6 +17,7 @@
 #include "sim/world/io.hpp"
 #include "tools/common.hpp"
 #include "tools/report/parts.hpp"
+#include "tools/training.hpp"
 
 namespace bevsim::tools {
 
@@ -228,6 +232,114 @@ PredictionInput load_prediction_input(const std::string& path) {
     }
   }
   return in;
+}
+
+namespace {
+
+// The first line of a file, without reading the rest (a curves file of a long run is large).
+std::string first_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+}  // namespace
+
+bool is_curves_file(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  const std::string line = first_line(path);
+  return line == kTrainCurvesHeader || line == kFinetuneCurvesHeader;
+}
+
+CurvesInput load_curves_input(const std::string& path) {
+  std::istringstream in(read_regular_file(path, "curves file"));
+  std::string line;
+  std::getline(in, line);
+  CurvesInput out;
+  out.path = path;
+  if (line == kTrainCurvesHeader) {
+    out.kind = "train";
+  } else if (line == kFinetuneCurvesHeader) {
+    out.kind = "finetune";
+  } else {
+    throw Error(path + ":1: not a curves file of `bevsim train` or `bevsim finetune` (its first line is `" +
+                line.substr(0, 80) + "`)");
+  }
+  const std::vector<std::string> columns = [&] {
+    std::vector<std::string> c;
+    std::stringstream ls(out.kind == "train" ? kTrainCurvesHeader : kFinetuneCurvesHeader);
+    for (std::string f; std::getline(ls, f, ',');) c.push_back(f);
+    return c;
+  }();
+  auto index_of = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+  };
+  // Per step, the values of one series (finetune evaluations are means over the suite's rows).
+  std::map<std::string, std::map<double, std::pair<double, int>>> sums;
+  auto add = [&](const std::string& series, double step, double v) {
+    auto& cell = sums[series][step];
+    cell.first += v;
+    ++cell.second;
+  };
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    std::stringstream ls(line);
+    for (std::string f; std::getline(ls, f, ',');) fields.push_back(f);
+    if (!line.empty() && line.back() == ',') fields.emplace_back();
+    const std::string where = path + ":" + std::to_string(number) + ": ";
+    if (fields.size() != columns.size())
+      throw Error(where + std::to_string(fields.size()) + " fields, expected " + std::to_string(columns.size()) +
+                  " (" + columns.front() + ", ..., " + columns.back() + ")");
+    // An empty field is a value the run did not have (a failed rollout's CR); others must parse.
+    auto value = [&](const char* name) -> std::optional<double> {
+      const std::string& text = fields[index_of(name)];
+      if (text.empty()) return std::nullopt;
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (*end != '\0' || !std::isfinite(v)) throw Error(where + name + ": `" + text + "` is not a finite number");
+      return v;
+    };
+    const std::optional<double> step = value("step");
+    if (!step || *step < 0) throw Error(where + "step: expected a step number >= 0");
+    const std::string kind = fields[1];
+    if (out.kind == "train") {
+      if (kind != "train" && kind != "val") throw Error(where + "split: `" + kind + "` is neither train nor val");
+      for (const char* measure : {"decision_mse", "prediction_mse"})
+        if (const auto v = value(measure)) add(std::string(measure) + "/" + kind, *step, *v);
+    } else {
+      if (kind != "rollout" && kind != "eval") throw Error(where + "kind: `" + kind + "` is neither rollout nor eval");
+      for (const char* measure : {"cr", "orda", "progress_m", "decision_mse", "prediction_mse"})
+        if (const auto v = value(measure)) add(std::string(measure) + "/" + kind, *step, *v);
+    }
+  }
+  auto series = [&](const std::string& key, const std::string& label) {
+    CurvesInput::Series s;
+    s.label = label;
+    for (const auto& [step, cell] : sums[key]) s.points.emplace_back(step, cell.first / cell.second);
+    return s;
+  };
+  if (out.kind == "train") {
+    out.plots.push_back({"decision MSE ((10 m)^2)", "MSE", std::nullopt,
+                         {series("decision_mse/train", "train"), series("decision_mse/val", "val")}});
+    out.plots.push_back({"prediction MSE", "MSE", std::nullopt,
+                         {series("prediction_mse/train", "train"), series("prediction_mse/val", "val")}});
+  } else {
+    out.plots.push_back({"closed loop, suite mean at each evaluation", "share", 1.0,
+                         {series("cr/eval", "CR"), series("orda/eval", "ORda")}});
+    out.plots.push_back({"progress along the route, suite mean at each evaluation", "m", std::nullopt,
+                         {series("progress_m/eval", "progress")}});
+    out.plots.push_back({"rollout losses (DAgger decision MSE, prediction MSE x 100)", "MSE", std::nullopt,
+                         {series("decision_mse/rollout", "decision"), series("prediction_mse/rollout", "prediction")}});
+    for (CurvesInput::Series& s : out.plots.back().series)
+      if (s.label == "prediction")
+        for (auto& p : s.points) p.second *= 100.0;
+  }
+  return out;
 }
 
 }  // namespace bevsim::tools

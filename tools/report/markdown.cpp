@@ -42,10 +42,20 @@ void prediction_markdown(std::ostringstream& md, const std::vector<PredictionSec
   }
 }
 
+void curves_markdown(std::ostringstream& md, const std::vector<CurvesSection>& curves) {
+  if (curves.empty()) return;
+  md << "## Training curves\n\n" << kCurvesNote << "\n\n";
+  for (const CurvesSection& c : curves) {
+    md << "### `" << md_escape(c.input.path) << "` (" << c.input.kind << ")\n\n";
+    for (const Plot& plot : c.plots) md << "![" << md_escape(plot.metric) << "](" << plot.file << ")\n";
+    md << "\n";
+  }
+}
+
 }  // namespace
 
 std::string markdown(const std::vector<ReportInput>& inputs, const std::vector<PredictionSection>& predictions,
-                     const PaperTable& table, const std::vector<Plot>& plots,
+                     const std::vector<CurvesSection>& curves, const PaperTable& table, const std::vector<Plot>& plots,
                      const std::vector<ScenarioGroup>& groups, const std::vector<std::string>& notes) {
   std::ostringstream md;
   md << "# bevsim report: " << suites_text(inputs) << "\n\n";
@@ -75,6 +85,7 @@ std::string markdown(const std::vector<ReportInput>& inputs, const std::vector<P
     md << "\n";
   }
   prediction_markdown(md, predictions);
+  curves_markdown(md, curves);
   const std::vector<std::string> columns = scenario_columns(inputs);
   md << "## Scenarios\n\n| Scenario | Seed | Policy | Status | distance (m) | collisions |";
   for (const std::string& c : columns) md << " " << c << " |";

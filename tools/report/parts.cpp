@@ -214,6 +214,12 @@ PredictionTable prediction_table(const PredictionInput& in) {
   return t;
 }
 
+const char* const kCurvesNote =
+    "Against the optimizer step for `bevsim train` (decision MSE in (10 m)^2 units, prediction MSE over the three "
+    "BEV channels; train rows are means over --log-every steps, val rows a fixed validation subset) and against "
+    "the step (one closed-loop rollout each) for `bevsim finetune` (closed-loop CR, ORda and progress are means over "
+    "the suite's scenarios at each evaluation; the losses are each rollout's means).";
+
 const char* const kPredictionNote =
     "Means over the predicted scenes. From the ground truth at t0 (K frames of history), the model predicts the "
     "dynamic channels (actors, signals) of each next BEV autoregressively, the map coming from the experience "

@@ -85,6 +85,13 @@ struct PredictionTable {
 PredictionTable prediction_table(const PredictionInput& in);
 extern const char* const kPredictionNote;
 
+// A curves file's part of the report: its plots against the step.
+struct CurvesSection {
+  CurvesInput input;
+  std::vector<Plot> plots;  // metric = the plot's title
+};
+extern const char* const kCurvesNote;
+
 // The driving record: per input, how far it got and how its decisions went through the planner,
 // so that a policy that stalls (brakes for seconds on end, or covers little ground) shows at a
 // glance. Rows are inputs; cells are formatted text ("—" when the input lacks the metric).
@@ -103,14 +110,15 @@ extern const char* const kTableNote;
 
 // The pages, one per format (tools/report/markdown.cpp, html.cpp, report.cpp).
 std::string markdown(const std::vector<ReportInput>& inputs, const std::vector<PredictionSection>& predictions,
-                     const PaperTable& table,
+                     const std::vector<CurvesSection>& curves, const PaperTable& table,
                      const std::vector<Plot>& plots, const std::vector<ScenarioGroup>& groups,
                      const std::vector<std::string>& notes);
 std::string html(const std::vector<ReportInput>& inputs, const std::vector<PredictionSection>& predictions,
-                 const PaperTable& table,
+                 const std::vector<CurvesSection>& curves, const PaperTable& table,
                  const std::vector<Plot>& plots, const std::vector<ScenarioGroup>& groups,
                  const std::vector<std::string>& notes);
-json report_json(const std::vector<ReportInput>& inputs, const PaperTable& table,
+json report_json(const std::vector<ReportInput>& inputs, const std::vector<PredictionSection>& predictions,
+                 const std::vector<CurvesSection>& curves, const PaperTable& table,
                  const std::vector<std::string>& notes);
 
 }  // namespace bevsim::tools::report_detail

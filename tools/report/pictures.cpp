@@ -293,60 +293,117 @@ ScenarioPicture scenario_picture(const std::string& title, const std::vector<Pic
   return out;
 }
 
-cv::Mat horizon_plot(const std::string& title, const std::vector<double>& horizons_s,
-                     const std::vector<HorizonSeries>& series, std::optional<double> y_max) {
-  const int W = 640, H = 380, left = 70, right = 160, top = 40, bottom = 50;
-  const int pw = W - left - right, ph = H - top - bottom;
-  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
-  double vmax = 0.0;
-  for (const HorizonSeries& s : series)
-    for (const auto& v : s.values)
-      if (v) vmax = std::max(vmax, *v);
-  const double ymax = y_max && *y_max >= vmax ? *y_max : vmax > 0 ? nice_ceil(vmax * 1.05) : 1.0;
-  const double xmax = (horizons_s.empty() ? 4.0 : *std::max_element(horizons_s.begin(), horizons_s.end())) * 1.0625;
-  auto px = [&](double t_s, double v) {
-    return cv::Point2d(left + t_s / xmax * pw, top + ph - std::clamp(v / ymax, 0.0, 1.0) * ph);
-  };
-  // Grid and axes.
+namespace {
+
+// The frame of a line plot: plot area, y grid with its values, title. `px` maps (x, y) to pixels.
+struct PlotFrame {
+  static constexpr int W = 640, H = 380, left = 70, right = 160, top = 40, bottom = 50;
+  static constexpr int pw = W - left - right, ph = H - top - bottom;
+  double xmax = 1.0, ymax = 1.0;
+  cv::Point2d px(double x, double y) const {
+    return {left + x / xmax * pw, top + ph - std::clamp(y / ymax, 0.0, 1.0) * ph};
+  }
+};
+
+double axis_top(double vmax, std::optional<double> y_max) {
+  return y_max && *y_max >= vmax ? *y_max : vmax > 0 ? nice_ceil(vmax * 1.05) : 1.0;
+}
+
+cv::Mat plot_canvas(const PlotFrame& f, const std::string& title, const std::string& x_label) {
+  cv::Mat img(PlotFrame::H, PlotFrame::W, CV_8UC3, cv::Scalar(255, 255, 255));
   for (int k = 0; k <= 5; ++k) {
-    const double v = ymax * k / 5;
-    const cv::Point2d p = px(0, v);
-    cv::line(img, p, p + cv::Point2d(pw, 0), k == 0 ? kText : cv::Scalar(225, 225, 225), 1);
+    const double v = f.ymax * k / 5;
+    const cv::Point2d p = f.px(0, v);
+    cv::line(img, p, p + cv::Point2d(PlotFrame::pw, 0), k == 0 ? kText : cv::Scalar(225, 225, 225), 1);
     char text[32];
     std::snprintf(text, sizeof text, "%.3g", v);
     const int w = cv::getTextSize(text, kFont, 0.42, 1, nullptr).width;
     put_text(img, text, cv::Point(static_cast<int>(p.x) - w - 8, static_cast<int>(p.y) + 5), 0.42, kText);
   }
-  cv::line(img, px(0, 0), px(0, ymax), kText, 1);
+  cv::line(img, f.px(0, 0), f.px(0, f.ymax), kText, 1);
+  const int label_w = cv::getTextSize(x_label, kFont, 0.45, 1, nullptr).width;
+  put_text(img, x_label, {PlotFrame::left + PlotFrame::pw / 2 - label_w / 2, PlotFrame::H - 10}, 0.45, kText);
+  put_text(img, title, {PlotFrame::left, 26}, 0.6, kText, 1);
+  return img;
+}
+
+void x_tick(cv::Mat& img, const PlotFrame& f, double x, const std::string& text) {
+  const cv::Point2d p = f.px(x, 0);
+  cv::line(img, p, p + cv::Point2d(0, 5), kText, 1);
+  const int w = cv::getTextSize(text, kFont, 0.42, 1, nullptr).width;
+  put_text(img, text, cv::Point(static_cast<int>(p.x) - w / 2, static_cast<int>(p.y) + 20), 0.42, kText);
+}
+
+// A line through `points` (broken where one is missing), markers when asked, and its legend entry
+// (the i-th). Earlier series are drawn wider, so that equal series (every policy at CR = 0) do not
+// hide each other.
+void plot_series(cv::Mat& img, const std::vector<std::optional<cv::Point2d>>& points,
+                 const cv::Scalar& colour, const std::string& label, std::size_t i, std::size_t count, bool markers) {
+  const int thickness = 2 + 2 * static_cast<int>(std::min<std::size_t>(count - 1 - i, 3));
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (!points[k]) continue;
+    if (k > 0 && points[k - 1])
+      cv::line(img, fixed_point(*points[k - 1]), fixed_point(*points[k]), colour, thickness, cv::LINE_AA, kShift);
+    if (markers)
+      cv::circle(img, fixed_point(*points[k]), (thickness / 2 + 3) * static_cast<int>(kSubpixel), colour, cv::FILLED,
+                 cv::LINE_AA, kShift);
+  }
+  const cv::Point at(PlotFrame::left + PlotFrame::pw + 16, PlotFrame::top + 12 + static_cast<int>(i) * 22);
+  cv::line(img, at + cv::Point(0, -5), at + cv::Point(24, -5), colour, 2, cv::LINE_AA);
+  cv::circle(img, at + cv::Point(12, -5), 4, colour, cv::FILLED, cv::LINE_AA);
+  const std::string shown = label.size() > 16 ? label.substr(0, 15) + "~" : label;
+  put_text(img, shown, at + cv::Point(30, 0), 0.45, kText);
+}
+
+}  // namespace
+
+cv::Mat horizon_plot(const std::string& title, const std::vector<double>& horizons_s,
+                     const std::vector<HorizonSeries>& series, std::optional<double> y_max) {
+  PlotFrame f;
+  double vmax = 0.0;
+  for (const HorizonSeries& s : series)
+    for (const auto& v : s.values)
+      if (v) vmax = std::max(vmax, *v);
+  f.ymax = axis_top(vmax, y_max);
+  f.xmax = (horizons_s.empty() ? 4.0 : *std::max_element(horizons_s.begin(), horizons_s.end())) * 1.0625;
+  cv::Mat img = plot_canvas(f, title, "horizon");
   for (double t : horizons_s) {
-    const cv::Point2d p = px(t, 0);
-    cv::line(img, p, p + cv::Point2d(0, 5), kText, 1);
     char text[16];
     std::snprintf(text, sizeof text, "%gs", t);
-    const int w = cv::getTextSize(text, kFont, 0.42, 1, nullptr).width;
-    put_text(img, text, cv::Point(static_cast<int>(p.x) - w / 2, static_cast<int>(p.y) + 20), 0.42, kText);
+    x_tick(img, f, t, text);
   }
-  put_text(img, "horizon", {left + pw / 2 - 28, H - 10}, 0.45, kText);
-  put_text(img, title, {left, 26}, 0.6, kText, 1);
-  // Lines, broken where a value is missing; markers on every value. Equal series (every policy
-  // at CR = 0) would hide each other, so earlier series are drawn wider, as in scenario pictures.
   for (std::size_t i = 0; i < series.size(); ++i) {
-    const HorizonSeries& s = series[i];
-    const int thickness = 2 + 2 * static_cast<int>(std::min<std::size_t>(series.size() - 1 - i, 3));
-    for (std::size_t k = 0; k < s.values.size() && k < horizons_s.size(); ++k) {
-      if (!s.values[k]) continue;
-      const cv::Point2d p = px(horizons_s[k], *s.values[k]);
-      if (k > 0 && s.values[k - 1])
-        cv::line(img, fixed_point(px(horizons_s[k - 1], *s.values[k - 1])), fixed_point(p), s.colour,
-                 thickness, cv::LINE_AA, kShift);
-      cv::circle(img, fixed_point(p), (thickness / 2 + 3) * static_cast<int>(kSubpixel), s.colour, cv::FILLED,
-                 cv::LINE_AA, kShift);
+    std::vector<std::optional<cv::Point2d>> points;
+    for (std::size_t k = 0; k < series[i].values.size() && k < horizons_s.size(); ++k)
+      points.push_back(series[i].values[k] ? std::optional<cv::Point2d>(f.px(horizons_s[k], *series[i].values[k]))
+                                           : std::nullopt);
+    plot_series(img, points, series[i].colour, series[i].label, i, series.size(), true);
+  }
+  return img;
+}
+
+cv::Mat curve_plot(const std::string& title, const std::string& x_label, const std::vector<CurveSeries>& series,
+                   std::optional<double> y_max) {
+  PlotFrame f;
+  double vmax = 0.0, xmax = 0.0;
+  for (const CurveSeries& s : series)
+    for (const auto& [x, y] : s.points) {
+      vmax = std::max(vmax, y);
+      xmax = std::max(xmax, x);
     }
-    const cv::Point at(left + pw + 16, top + 12 + static_cast<int>(i) * 22);
-    cv::line(img, at + cv::Point(0, -5), at + cv::Point(24, -5), s.colour, 2, cv::LINE_AA);
-    cv::circle(img, at + cv::Point(12, -5), 4, s.colour, cv::FILLED, cv::LINE_AA);
-    std::string label = s.label.size() > 16 ? s.label.substr(0, 15) + "~" : s.label;
-    put_text(img, label, at + cv::Point(30, 0), 0.45, kText);
+  f.ymax = axis_top(vmax, y_max);
+  f.xmax = xmax > 0 ? xmax * 1.0625 : 1.0;
+  cv::Mat img = plot_canvas(f, title, x_label);
+  const double tick = xmax > 0 ? nice_floor(xmax / 4) : 1.0;
+  for (double x = 0; x <= xmax * (1 + 1e-9); x += tick) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", x);
+    x_tick(img, f, x, text);
+  }
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    std::vector<std::optional<cv::Point2d>> points;
+    for (const auto& [x, y] : series[i].points) points.emplace_back(f.px(x, y));
+    plot_series(img, points, series[i].colour, series[i].label, i, series.size(), series[i].points.size() <= 60);
   }
   return img;
 }

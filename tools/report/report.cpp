@@ -23,7 +23,8 @@ namespace bevsim::tools {
 namespace report_detail {
 
 json report_json(const std::vector<ReportInput>& inputs, const std::vector<PredictionSection>& predictions,
-                 const PaperTable& table, const std::vector<std::string>& notes) {
+                 const std::vector<CurvesSection>& curves, const PaperTable& table,
+                 const std::vector<std::string>& notes) {
   json j;
   j["format"] = "bevsim-report-1";
   j["inputs"] = json::array();
@@ -43,6 +44,12 @@ json report_json(const std::vector<ReportInput>& inputs, const std::vector<Predi
   for (const PredictionSection& p : predictions)
     j["predictions"].push_back({{"file", p.input.path}, {"label", p.input.label}, {"scenes", p.input.scenes},
                                 {"summary", p.input.summary}});
+  j["curves"] = json::array();
+  for (const CurvesSection& c : curves) {
+    json plots = json::array();
+    for (const Plot& p : c.plots) plots.push_back({{"title", p.metric}, {"file", p.file}});
+    j["curves"].push_back({{"file", c.input.path}, {"kind", c.input.kind}, {"plots", plots}});
+  }
   j["notes"] = notes;
   return j;
 }
@@ -116,8 +123,9 @@ ReportSummary write_report(const std::vector<std::string>& paths, const ReportOp
       if (paths[i] == paths[j] || fs::equivalent(paths[i], paths[j], ec))
         throw Error(paths[i] + ": given twice; the report would show the same run as two");
     }
-  std::vector<std::string> results_paths, prediction_paths;
-  for (const std::string& path : paths) (is_prediction_file(path) ? prediction_paths : results_paths).push_back(path);
+  std::vector<std::string> results_paths, prediction_paths, curves_paths;
+  for (const std::string& path : paths)
+    (is_prediction_file(path) ? prediction_paths : is_curves_file(path) ? curves_paths : results_paths).push_back(path);
   if (options.out_dir.empty()) throw Error("--out: the output folder is empty");
   if (!options.labels.empty() && options.labels.size() != results_paths.size())
     throw Error("--label: " + std::to_string(options.labels.size()) + " labels for " +
@@ -143,6 +151,24 @@ ReportSummary write_report(const std::vector<std::string>& paths, const ReportOp
 
   ReportSummary summary;
   std::vector<std::string> notes;
+  std::vector<CurvesSection> curves;
+  for (std::size_t i = 0; i < curves_paths.size(); ++i) {
+    CurvesSection section;
+    section.input = load_curves_input(curves_paths[i]);
+    for (std::size_t k = 0; k < section.input.plots.size(); ++k) {
+      const CurvesInput::CurvePlot& plot = section.input.plots[k];
+      std::vector<CurveSeries> series;
+      for (std::size_t s = 0; s < plot.series.size(); ++s)
+        if (!plot.series[s].points.empty())
+          series.push_back({plot.series[s].label, policy_colour(s), plot.series[s].points});
+      if (series.empty()) continue;
+      const std::string file = "plots/curves-" + std::to_string(i + 1) + "-" + std::to_string(k + 1) + ".png";
+      const std::string x_label = section.input.kind == "train" ? "optimizer step" : "fine-tuning step";
+      section.plots.push_back({plot.title, file, encode_png(curve_plot(plot.title, x_label, series, plot.y_max), file)});
+    }
+    if (section.plots.empty()) notes.push_back(curves_paths[i] + ": no rows to plot");
+    curves.push_back(std::move(section));
+  }
   // Runs with other settings (another --duration, decide_every or background) are shown side by
   // side, as asked, but not without a word: merge and regress refuse such pairs.
   for (std::size_t i = 1; i < inputs.size(); ++i)
@@ -275,6 +301,8 @@ ReportSummary write_report(const std::vector<std::string>& paths, const ReportOp
     summary.files.push_back(rel);
   };
   for (const Plot& p : plots) write(p.file, p.png);
+  for (const CurvesSection& c : curves)
+    for (const Plot& plot : c.plots) write(plot.file, plot.png);
   for (const PredictionSection& p : predictions) {
     for (const Plot& plot : p.plots) write(plot.file, plot.png);
     for (const PredictionSection::Strip& s : p.strips) write(s.file, s.png);
@@ -283,9 +311,9 @@ ReportSummary write_report(const std::vector<std::string>& paths, const ReportOp
     if (!g.picture.empty()) write(g.picture, g.png);
   write("summary.csv", summary_csv(inputs));
   write("scenarios.csv", scenarios_csv(inputs));
-  write("report.json", dump_json(report_json(inputs, predictions, table, notes)));
-  write("report.md", markdown(inputs, predictions, table, plots, groups, notes));
-  write("index.html", html(inputs, predictions, table, plots, groups, notes));
+  write("report.json", dump_json(report_json(inputs, predictions, curves, table, notes)));
+  write("report.md", markdown(inputs, predictions, curves, table, plots, groups, notes));
+  write("index.html", html(inputs, predictions, curves, table, plots, groups, notes));
   files.commit();
   summary.notes = notes;
   return summary;

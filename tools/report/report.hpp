@@ -87,6 +87,31 @@ bool is_prediction_file(const std::string& path);
 // the field.
 PredictionInput load_prediction_input(const std::string& path);
 
+// The curves of a training run: NAME.train.csv of `bevsim train` or NAME.finetune.csv of
+// `bevsim finetune`, told apart by their first line. Each gives a few plots against the step.
+struct CurvesInput {
+  std::string path;
+  std::string kind;  // "train" or "finetune"
+  struct Series {
+    std::string label;
+    std::vector<std::pair<double, double>> points;  // (step, value), by step
+  };
+  struct CurvePlot {
+    std::string title, y_label;
+    std::optional<double> y_max;  // 1 for shares
+    std::vector<Series> series;
+  };
+  // train: decision MSE and prediction MSE, train and val. finetune: the suite means of the
+  // closed-loop evaluations (CR and ORda; progress), and the rollouts' decision and prediction MSE.
+  std::vector<CurvePlot> plots;
+};
+
+// Whether the first line of `path` is a train or finetune curves header.
+bool is_curves_file(const std::string& path);
+// Reads a curves file. Throws bevsim::Error "<path>:<line>: <field>: why" for a row that is not
+// one of its kind (a field count, a step or a value that is not a number).
+CurvesInput load_curves_input(const std::string& path);
+
 // ---- the paper's table -----------------------------------------------------------------------
 
 // Row metrics in the paper's order (open loop, then closed loop) and the column horizons (s).
@@ -181,6 +206,18 @@ struct HorizonSeries {
 cv::Mat horizon_plot(const std::string& title, const std::vector<double>& horizons_s,
                      const std::vector<HorizonSeries>& series, std::optional<double> y_max = std::nullopt);
 
+// One line of a plot against a numeric x (a training step), points in x order.
+struct CurveSeries {
+  std::string label;
+  cv::Scalar colour;  // BGR
+  std::vector<std::pair<double, double>> points;
+};
+// A line plot of series against x from 0 to the largest x, with round ticks on both axes; the y
+// axis starts at 0 and ends at `y_max` or a round number above the data. Points are marked when a
+// series has 60 or fewer.
+cv::Mat curve_plot(const std::string& title, const std::string& x_label, const std::vector<CurveSeries>& series,
+                   std::optional<double> y_max = std::nullopt);
+
 // The BGR colour of the i-th input (a fixed palette without red, which marks collisions).
 cv::Scalar policy_colour(std::size_t i);
 
@@ -202,7 +239,7 @@ struct ReportSummary {
   std::vector<std::string> notes;  // things the reader should know (a missing map, trace, ...)
 };
 
-// Loads every results file and writes DIR/report.md, DIR/index.html, DIR/report.json,
+// Loads every results file (and prediction.json and curves files among them) and writes DIR/report.md, DIR/index.html, DIR/report.json,
 // DIR/summary.csv, DIR/scenarios.csv and DIR/plots/*.png. Throws bevsim::Error naming the file
 // of a bad input, before anything is written.
 ReportSummary write_report(const std::vector<std::string>& results_paths, const ReportOptions& options);
