@@ -37,7 +37,8 @@
 // The map is not stored: it is rebuilt from the run's network file, and `check_network`
 // refuses a file whose content hash differs from the recorded one.
 //
-// Durability: WAL journal, synchronous=NORMAL. Each run is one transaction (`begin_run` ..
+// Durability: WAL journal while a writer has the log open (back to a rollback journal when the
+// last writer closes, so that readers create no -wal or -shm files beside it), synchronous=NORMAL. Each run is one transaction (`begin_run` ..
 // `commit_run`), so its frames and scenes become visible together or not at all; a process
 // killed mid-run leaves the log as it was before `begin_run`. One writer at a time per file:
 // a second writer waits for the first one's run to commit (up to 60 s, then it fails).

@@ -146,7 +146,13 @@ LogWriter& LogWriter::operator=(LogWriter&& o) noexcept {
   return *this;
 }
 LogWriter::~LogWriter() {
-  if (impl_ && impl_->in_run) sqlite3_exec(impl_->c->db, "ROLLBACK", nullptr, nullptr, nullptr);
+  if (!impl_) return;
+  if (impl_->in_run) sqlite3_exec(impl_->c->db, "ROLLBACK", nullptr, nullptr, nullptr);
+  // Out of WAL mode once written: a WAL log makes every later reader create -wal and -shm files
+  // beside it (SQLite needs them to read one), even a read-only command such as `logs info`. The
+  // switch checkpoints the WAL into the file; it fails, keeping WAL, while another connection has
+  // the log open, and the next writer switches WAL on again.
+  sqlite3_exec(impl_->c->db, "PRAGMA journal_mode=DELETE", nullptr, nullptr, nullptr);
 }
 
 LogWriter LogWriter::open(const std::string& path) {

@@ -663,5 +663,29 @@ TEST(LogRoutes, BadRoutesAreRefusedOnWriteAndNamedOnRead) {
   EXPECT_NE(msg.find("corrupt log: scene 1: scene_route.edges `a  b`"), std::string::npos) << msg;
 }
 
+TEST(Log, AClosedLogIsOneFileAndReadingItLeavesNoneBeside) {
+  const std::string path = fresh_path("one_file");
+  {
+    LogWriter w = LogWriter::open(path);
+    write_run(w, make_recording(10, 2, 21), {{"ego", 0, 9}});
+    EXPECT_TRUE(fs::exists(path + "-wal")) << "a writer works in WAL mode";
+  }
+  EXPECT_FALSE(fs::exists(path + "-wal"));
+  EXPECT_FALSE(fs::exists(path + "-shm"));
+  {
+    const LogReader reader = LogReader::open(path);
+    EXPECT_EQ(reader.scenes().size(), 1u);
+    EXPECT_EQ(reader.read_scene_frames(reader.scenes()[0].id).size(), 10u);
+  }
+  EXPECT_FALSE(fs::exists(path + "-wal")) << "a reader (logs info, train) leaves nothing beside the log";
+  EXPECT_FALSE(fs::exists(path + "-shm"));
+  // The next writer appends as before.
+  {
+    LogWriter w = LogWriter::open(path);
+    write_run(w, make_recording(10, 2, 22, 0.0), {{"ego", 0, 9}});
+  }
+  EXPECT_EQ(LogReader::open(path).scenes().size(), 2u);
+}
+
 }  // namespace
 }  // namespace bevsim
