@@ -185,8 +185,7 @@ struct Field {
 
 int yaml_int(const YAML::Node& n) {
   if (!n.IsScalar()) throw std::invalid_argument("expected an integer");
-  if (octal_looking_integer(n.Scalar()))
-    throw std::invalid_argument("'" + n.Scalar() + "' has a leading zero, which yaml-cpp reads as octal; write it without");
+  if (const std::string why = integer_syntax_problem(n.Scalar()); !why.empty()) throw std::invalid_argument(why);
   try {
     return n.as<int>();
   } catch (const YAML::Exception&) {
@@ -203,8 +202,7 @@ double yaml_double(const YAML::Node& n) {
 }
 std::uint64_t yaml_u64(const YAML::Node& n) {
   if (!n.IsScalar()) throw std::invalid_argument("expected a non-negative integer");
-  if (octal_looking_integer(n.Scalar()))
-    throw std::invalid_argument("'" + n.Scalar() + "' has a leading zero, which yaml-cpp reads as octal; write it without");
+  if (const std::string why = integer_syntax_problem(n.Scalar()); !why.empty()) throw std::invalid_argument(why);
   try {
     return n.as<std::uint64_t>();
   } catch (const YAML::Exception&) {

@@ -42,6 +42,9 @@ CLI::Validator number_validator(const std::string& range, std::function<bool(dou
       [range, accept](std::string& text) -> std::string {
         char* end = nullptr;
         const double v = std::strtod(text.c_str(), &end);
+        // strtod also reads C hex floats ("0x2"), which YAML numbers and integer flags refuse.
+        const bool decimal = text.find_first_of("xX") == std::string::npos;
+        if (!decimal) return "must be " + range + " (a decimal number), not `" + text + "`";
         const bool ok = !text.empty() && *end == '\0' && std::isfinite(v) && accept(v);
         return ok ? "" : "must be " + range + ", not `" + text + "`";
       },

@@ -30,6 +30,17 @@ inline bool octal_looking_integer(const std::string& s) {
          s.find_first_not_of("0123456789", start) == std::string::npos;
 }
 
+// Why a YAML integer scalar is refused for its syntax, or "" when it is a plain decimal: yaml-cpp
+// also reads "0x10" (hex, 16) and "010" (octal, 8), where floats and the CLI take neither, so
+// bevsim takes decimal integers only, everywhere.
+inline std::string integer_syntax_problem(const std::string& s) {
+  if (octal_looking_integer(s)) return "'" + s + "' has a leading zero, which yaml-cpp reads as octal; write it without";
+  const std::size_t start = !s.empty() && (s[0] == '-' || s[0] == '+') ? 1 : 0;
+  if (s.size() > start + 1 && s[start] == '0' && (s[start + 1] == 'x' || s[start + 1] == 'X' || s[start + 1] == 'o'))
+    return "'" + s + "' is not a decimal integer (hex and octal prefixes are not taken); write it in decimal";
+  return "";
+}
+
 // A YAML mapping being read, with the file name for messages.
 class YamlReader {
  public:
@@ -60,8 +71,7 @@ class YamlReader {
       fail(n, field, std::string("expected ") + type_name<T>() + ", not a list or mapping");
     T value{};
     if constexpr (std::is_integral_v<T>) {
-      if (octal_looking_integer(n.Scalar()))
-        fail(n, field, "'" + n.Scalar() + "' has a leading zero, which yaml-cpp reads as octal; write it without");
+      if (const std::string why = integer_syntax_problem(n.Scalar()); !why.empty()) fail(n, field, why);
     }
     try {
       value = n.as<T>();
