@@ -111,7 +111,7 @@ CLI::Validator existing_file() {
   return CLI::Validator(
       [](std::string& path) -> std::string {
         std::error_code ec;
-        if (!std::filesystem::exists(path, ec)) return "no such file: " + path;
+        if (!std::filesystem::exists(path, ec)) return not_found_reason(path, "no such file") + ": " + path;
         if (std::filesystem::is_directory(path, ec)) return "is a folder, not a file: " + path;
         return "";
       },

@@ -285,7 +285,7 @@ LogReader LogReader::open(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (path.empty()) throw Error("cannot open log: the path is empty");
-  if (!fs::exists(path, ec)) throw Error(path + ": cannot open log: no such file");
+  if (!fs::exists(path, ec)) throw Error(path + ": cannot open log: " + not_found_reason(path, "no such file"));
   if (!fs::is_regular_file(path, ec)) throw Error(path + ": cannot open log: not a regular file");
   check_sqlite_header(path);
   auto impl = std::make_shared<Impl>();
@@ -536,7 +536,7 @@ void LogReader::check_network(const SceneMeta& scene, const std::string& network
   if (!std::filesystem::is_regular_file(network_path, ec))
     throw Error(network_path + ": " +
                 (std::filesystem::exists(network_path, ec) ? "not a regular file (a FIFO, device or folder)"
-                                                           : "no such file") +
+                                                           : not_found_reason(network_path, "no such file")) +
                 "; scene " + std::to_string(scene.id) + " names it as its SUMO network (run.network_path)");
   if (const std::uintmax_t size = std::filesystem::file_size(network_path, ec); !ec && size > kMaxNetworkBytes)
     throw Error(network_path + ": " + std::to_string(size) + " bytes, more than the 2 GiB of any network bevsim reads; "

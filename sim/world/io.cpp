@@ -107,6 +107,16 @@ void AtomicFileSet::commit() {
   }
 }
 
+std::string not_found_reason(const std::string& path, const std::string& plain) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  (void)fs::status(path, ec);
+  if (ec == std::errc::too_many_symbolic_link_levels) return "too many levels of symbolic links (a link loop)";
+  std::error_code link_ec;
+  if (fs::is_symlink(fs::symlink_status(path, link_ec))) return "a symbolic link to nothing (its target is missing)";
+  return plain;
+}
+
 std::string read_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a folder, not a file");

@@ -46,6 +46,10 @@ std::string read_file(const std::string& path);
 // The same for a file that must be a regular one (a checkpoint, a model config): a FIFO or a
 // device is refused, "<path>: <what> is not a regular file", instead of blocking on it.
 std::string read_regular_file(const std::string& path, const std::string& what);
+// Why `path`, which std::filesystem::exists says is not there, cannot be found: `plain` ("no such
+// file", "file not found"), unless it is a symbolic link whose chain loops ("too many levels of
+// symbolic links") or ends at nothing ("a symbolic link to nothing"): `ls` shows those.
+std::string not_found_reason(const std::string& path, const std::string& plain);
 
 // ---- output paths built from input -----------------------------------------------------------
 

@@ -118,7 +118,7 @@ int yaml_line(const YAML::Node& node) {
 
 YAML::Node load_yaml_file(const std::string& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw Error(path + ": no such file");
+  if (!fs::exists(path, ec)) throw Error(path + ": " + not_found_reason(path, "no such file"));
   if (fs::is_directory(path, ec)) throw Error(path + ": is a folder, not a YAML file");
   // A device or a pipe (/dev/stdin, a FIFO) would block the read.
   if (!fs::is_regular_file(path, ec)) throw Error(path + ": not a regular file");
@@ -237,7 +237,7 @@ std::string input_file(const Reader& r, const YAML::Node& at, const std::string&
   if (path.find(',') != std::string::npos)
     r.fail(at, field, "`" + entry + "` holds `,`, which SUMO reads as a list separator (give one file per entry)");
   std::error_code ec;
-  if (!fs::exists(path, ec)) r.fail(at, field, "file not found: " + path);
+  if (!fs::exists(path, ec)) r.fail(at, field, not_found_reason(path, "file not found") + ": " + path);
   if (!fs::is_regular_file(path, ec)) r.fail(at, field, "not a file: " + path);
   return path;
 }

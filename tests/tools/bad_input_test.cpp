@@ -1661,6 +1661,21 @@ std::vector<Case> cases() {
        2,
        {"{dir}/s.yaml:7: seed: '010' has a leading zero, which yaml-cpp reads as octal"},
        {{"s.yaml", scenario("name: s", "seed: 010\n")}}},
+      {"ScenarioSymlinkLoop",
+       run + "{dir}/loop1.yaml",
+       2,
+       {"input: too many levels of symbolic links (a link loop): {dir}/loop1.yaml"},
+       {},
+       [](const std::string& dir) {
+         std::filesystem::create_symlink("loop2.yaml", dir + "/loop1.yaml");
+         std::filesystem::create_symlink("loop1.yaml", dir + "/loop2.yaml");
+       }},
+      {"LogSymlinkToNothing",
+       "logs info {dir}/l.db",
+       2,
+       {"{dir}/l.db: cannot open log: a symbolic link to nothing"},
+       {},
+       [](const std::string& dir) { std::filesystem::create_symlink("gone.db", dir + "/l.db"); }},
       {"YamlHexInteger",
        run + "{dir}/s.yaml",
        2,
