@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -76,6 +77,14 @@ class YamlReader {
     try {
       value = n.as<T>();
     } catch (const YAML::Exception&) {
+      if constexpr (std::is_floating_point_v<T>) {
+        // yaml-cpp refuses a number beyond the double range ("1e400") as if it were not one.
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(n.Scalar().c_str(), &end);
+        if (!n.Scalar().empty() && *end == '\0' && errno == ERANGE && std::isinf(v))
+          fail(n, field, "'" + n.Scalar() + "' is too large for a double");
+      }
       fail(n, field, "cannot read '" + n.Scalar() + "' as " + type_name<T>());
     }
     if constexpr (std::is_floating_point_v<T>) {
