@@ -316,6 +316,16 @@ EgoSpec read_ego(const Reader& parent) {
   ego.depart_lane = r.get<std::string>("depart_lane", "ego.depart_lane", ego.depart_lane);
   ego.depart_speed = r.get<std::string>("depart_speed", "ego.depart_speed", ego.depart_speed);
   if (r.has("depart_speed")) check_depart_speed(r, ego.depart_speed);
+  if (r.has("depart_lane")) {
+    // SUMO's departLane: a lane index or one of its words; checked here, where the line is known.
+    const std::string& lane = ego.depart_lane;
+    const bool index = !lane.empty() && lane.size() <= 3 && lane.find_first_not_of("0123456789") == std::string::npos;
+    const bool word = lane == "random" || lane == "free" || lane == "allowed" || lane == "best" || lane == "first";
+    if (!index && !word)
+      r.fail(r.at("depart_lane"), "ego.depart_lane",
+             "`" + lane + "` is not a lane index (0, 1, ...) or one of random, free, allowed, best, first");
+  }
+  if (r.has("type") && ego.vehicle_type.empty()) r.fail(r.at("type"), "ego.type", "must not be empty");
   const bool has_route = !ego.route.empty();
   const bool has_od = !ego.from.empty() || !ego.to.empty();
   if (has_route && has_od) r.fail("ego", "give either `route:` or `from:`/`to:`, not both");
@@ -459,6 +469,9 @@ Scenario read_scenario(const std::string& path, const YAML::Node& root) {
     r.fail(r.at("background"), "background", "must be `reactive` or `replay`, not `" + bg + "`");
   }
   s.sumo_args = r.strings("sumo_args", "sumo_args");
+  for (std::size_t i = 0; i < s.sumo_args.size(); ++i)
+    if (s.sumo_args[i].empty())
+      r.fail(r.at("sumo_args"), "sumo_args[" + std::to_string(i) + "]", "is empty; SUMO would refuse it at run time");
   for (const std::string& arg : s.sumo_args)
     if (owned_sumo_options().count(sumo_option_name(arg)))
       r.fail(r.at("sumo_args"), "sumo_args", "`" + arg + "` is set by bevsim itself, or would keep SUMO from running the scenario");
