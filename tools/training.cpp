@@ -1,5 +1,6 @@
 #include "tools/training.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -44,10 +45,14 @@ void remove_stale_temporaries(const std::string& path, const std::string& comman
 void truncate_curves(const std::string& csv_path, const std::string& header, std::int64_t step) {
   std::istringstream in(read_file(csv_path));
   std::string line, kept = header + "\n";
+  const auto fields = [](const std::string& row) { return std::count(row.begin(), row.end(), ',') + 1; };
   while (std::getline(in, line)) {
+    // A row of this kind of file: as many fields as the header, and a step up to the checkpoint's
+    // (garbage that a resume finds in the file is dropped, not kept under a fresh header).
     char* end = nullptr;
     const long long row_step = std::strtoll(line.c_str(), &end, 10);
-    if (end != line.c_str() && *end == ',' && row_step <= step) kept += line + "\n";
+    if (end != line.c_str() && *end == ',' && row_step >= 0 && row_step <= step && fields(line) == fields(header))
+      kept += line + "\n";
   }
   write_file_atomic(csv_path, kept);
 }

@@ -256,8 +256,10 @@ void check_run_settings(const json& settings) {
   for (const auto& [key, value] : settings.items()) {
     const std::string field = "settings." + key;
     if (key == "duration_s") {
-      if (!value.is_number() || !(value.get<double>() >= 0.0) || !std::isfinite(value.get<double>()))
-        bad_field(field, "a duration in s >= 0 (0: each scenario's own)", value);
+      // What `--duration` takes: 0 (each scenario's own) or 0.1 to 3600 s.
+      const double d = value.is_number() ? value.get<double>() : -1.0;
+      if (!value.is_number() || !std::isfinite(d) || !(d == 0.0 || (d >= 0.1 && d <= 3600.0)))
+        bad_field(field, "0 (each scenario's own) or a duration in [0.1, 3600] s, as --duration takes", value);
     } else if (key == "decide_every") {
       if (!value.is_number_integer() || value.get<std::int64_t>() < 1) bad_field(field, "an integer >= 1", value);
     } else if (key == "background") {

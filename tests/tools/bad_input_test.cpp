@@ -743,8 +743,8 @@ std::vector<Case> cases() {
       {"MergeSettingNotANumber",
        "merge {dir}/b.json --out {dir}/m.json",
        2,
-       {"{dir}/b.json: settings.duration_s: expected a duration in s >= 0 (0: each scenario's own), got "
-        "a string (\"banana\")"},
+       {"{dir}/b.json: settings.duration_s: expected 0 (each scenario's own) or a duration in [0.1, 3600] s, as "
+        "--duration takes, got a string (\"banana\")"},
        {{"b.json", results([](json& d) { d["settings"] = {{"duration_s", "banana"}}; })}}},
       {"ReportUnknownSetting",
        "report {dir}/b.json --no-map --out {dir}/r",
@@ -1842,6 +1842,11 @@ std::vector<Case> cases() {
        run + "{fx}/scenario.yaml --shard 1/2147483648",
        2,
        {"--shard: `1/2147483648`: i and n must be at most 2147483647"}},
+      {"MergeSettingsDurationNoRunHas",  // --duration refuses anything in (0, 0.1)
+       "merge {dir}/b.json --out {dir}/m.json",
+       2,
+       {"{dir}/b.json", "settings.duration_s", "[0.1, 3600] s"},
+       {{"b.json", results([](json& d) { d["settings"] = {{"duration_s", 1e-320}}; })}}},
       {"MergeScenarioOfAnotherPolicy",
        "merge {dir}/b.json --out {dir}/m.json",
        2,

@@ -407,6 +407,17 @@ TEST(CliTrain, ResumeContinuesExactlyAsAnUninterruptedRun) {
   const std::string csv = bevsim::read_file(tmp("train-b/model.train.csv"));
   EXPECT_NE(csv.find("\n6,train,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n3,train,"), std::string::npos) << csv;
+  // Rows that are not of a curves file (garbage a resume finds there) are dropped, not kept under
+  // a fresh header.
+  {
+    std::ofstream(tmp("train-b/model.train.csv"), std::ios::app) << "garbage\n1,2,3\n";
+    ASSERT_EQ(run_bevsim("train" + common + " --out " + b + " --steps 7 --resume", b + ".3.log"), 0)
+        << bevsim::read_file(b + ".3.log");
+    const std::string trimmed = bevsim::read_file(tmp("train-b/model.train.csv"));
+    EXPECT_EQ(trimmed.find("\n1,2,3\n"), std::string::npos) << trimmed;
+    EXPECT_EQ(trimmed.find("garbage"), std::string::npos) << trimmed;
+    EXPECT_NE(trimmed.find("\n7,train,"), std::string::npos) << trimmed;
+  }
   // A weights-only export cannot be resumed from, and says so.
   EXPECT_EQ(run_bevsim("train" + common + " --out " + a_weights + " --steps 8 --resume", a + ".3.log"), 2);
   EXPECT_NE(bevsim::read_file(a + ".3.log").find("weights-only"), std::string::npos)

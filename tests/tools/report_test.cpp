@@ -488,4 +488,22 @@ TEST(ReportCurves, TrainAndFinetuneCurvesBecomePlotsOfTheirSeries) {
   EXPECT_NE(msg.find(finetune + ":9: 3 fields, expected 14"), std::string::npos) << msg;
 }
 
+TEST(Report, MarkupInNamesFromAResultsFileIsTextInReportMd) {
+  const std::string dir = tmp("markup");
+  fs::create_directories(dir + "/r");
+  nlohmann::json doc = nlohmann::json::parse(bevsim::read_file(kIdm));
+  doc["suite"] = "<script>alert(1)</script>";
+  std::ofstream(dir + "/r/results.json") << doc.dump();
+  bevsim::tools::ReportOptions options;
+  options.out_dir = dir + "/out";
+  options.draw_maps = false;
+  options.labels = {"a\n<img src=x>"};
+  bevsim::tools::write_report({dir + "/r/results.json"}, options);
+  const std::string md = bevsim::read_file(options.out_dir + "/report.md");
+  EXPECT_EQ(md.find("<script>"), std::string::npos) << md;
+  EXPECT_EQ(md.find("<img"), std::string::npos) << md;
+  EXPECT_NE(md.find("# bevsim report: &lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos) << md;
+  EXPECT_NE(md.find("Compared: a &lt;img src=x&gt; (1 results files)."), std::string::npos) << md;
+}
+
 }  // namespace

@@ -58,8 +58,8 @@ std::string markdown(const std::vector<ReportInput>& inputs, const std::vector<P
                      const std::vector<CurvesSection>& curves, const PaperTable& table, const std::vector<Plot>& plots,
                      const std::vector<ScenarioGroup>& groups, const std::vector<std::string>& notes) {
   std::ostringstream md;
-  md << "# bevsim report: " << suites_text(inputs) << "\n\n";
-  md << "Compared: " << join_labels(inputs) << " (" << inputs.size() << " results files).\n\n";
+  md << "# bevsim report: " << md_escape(suites_text(inputs)) << "\n\n";
+  md << "Compared: " << md_escape(join_labels(inputs)) << " (" << inputs.size() << " results files).\n\n";
   md << "## Metrics in the paper's layout\n\n" << paper_table_markdown(table) << "\n" << kTableNote << "\n\n";
   if (!table.metrics_without_data.empty()) {
     md << "No input has ";
@@ -125,7 +125,7 @@ std::string markdown(const std::vector<ReportInput>& inputs, const std::vector<P
   }
   if (!notes.empty()) {
     md << "\n## Notes\n\n";
-    for (const std::string& n : notes) md << "- " << n << "\n";
+    for (const std::string& n : notes) md << "- " << md_escape(n) << "\n";
   }
   return md.str();
 }

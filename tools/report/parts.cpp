@@ -31,10 +31,15 @@ std::string csv_field(const std::string& s) {
 }
 
 std::string md_escape(const std::string& s) {
+  // Markdown renders inline HTML, so a policy or suite name of `<script>...` from a results file
+  // must not reach report.md as markup; a line break would end the table row or paragraph.
   std::string out;
   for (char c : s) {
     if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
+    else if (c == '\n' || c == '\r') out += ' ';
+    else if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
     else out += c;
   }
   return out;
