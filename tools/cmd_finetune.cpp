@@ -259,6 +259,20 @@ int finetune_command(const FinetuneArgs& args) {
 
   std::optional<agent::SampleBuilder> pre_builder;
   if (dataset) pre_builder.emplace(*dataset);
+  // Sample i of update u's `per_update` log samples: the same as order_from(pretrain, seed, u,
+  // per_update)[i] (epochs of whole batches, each a shuffle seeded by seed + epoch), with the
+  // epoch's shuffle of the whole list kept instead of made again for every update.
+  std::int64_t shuffled_epoch = -1;
+  std::vector<agent::SampleRef> epoch_order;
+  auto pretrain_sample = [&](std::int64_t update, int per_update, int i) -> const agent::SampleRef& {
+    const std::int64_t per_epoch = static_cast<std::int64_t>(pretrain.size()) / per_update * per_update;
+    const std::int64_t at = update * per_update + i, epoch = at / per_epoch;
+    if (epoch != shuffled_epoch) {
+      epoch_order = agent::shuffled(pretrain, args.seed + static_cast<std::uint64_t>(epoch));
+      shuffled_epoch = epoch;
+    }
+    return epoch_order[static_cast<std::size_t>(at % per_epoch)];
+  };
   const auto t0 = std::chrono::steady_clock::now();
   const std::int64_t start_step = step;
   int stopped_by = 0;
@@ -300,10 +314,7 @@ int finetune_command(const FinetuneArgs& args) {
       }
       // The rest of the batch from the logs, in an order that depends on the update alone.
       const int from_logs = batch - from_rollout;
-      if (from_logs > 0) {
-        const std::vector<agent::SampleRef> order = order_from(pretrain, args.seed, update, from_logs);
-        for (int i = 0; i < from_logs; ++i) samples.push_back(pre_builder->build(order[static_cast<std::size_t>(i)]));
-      }
+      for (int i = 0; i < from_logs; ++i) samples.push_back(pre_builder->build(pretrain_sample(update, from_logs, i)));
       const agent::GptLosses l = trainer.train_step(samples);
       sum.total += l.total / args.updates;
       sum.decision_mse += l.decision_mse / args.updates;
@@ -312,13 +323,18 @@ int finetune_command(const FinetuneArgs& args) {
     ++step;
     row(step, "rollout", rollout.result, &sum, used);
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    auto shown = [&](const char* key) {
+      const double v = metric_or_nan(rollout.result, key);
+      char text[32];
+      std::snprintf(text, sizeof text, std::isfinite(v) ? "%.2f" : "-", v);
+      return std::string(text);
+    };
     const double per_step = elapsed / static_cast<double>(step - start_step);
     std::printf("finetune: step %lld/%ld  %s seed %d: %s, %ld ticks, CR %s ORda %s progress %.0f m; loss %.4f "
                 "(decision %.4f, prediction %.5f) on %zu rollout samples  %.1f s/step, ETA %.0f s\n",
                 static_cast<long long>(step), args.steps, item.scenario.name.c_str(), seed,
                 rollout.result.status.c_str(), rollout.result.ticks,
-                std::isfinite(metric_or_nan(rollout.result, "CR@full")) ? std::to_string(metric_or_nan(rollout.result, "CR@full")).substr(0, 4).c_str() : "-",
-                std::isfinite(metric_or_nan(rollout.result, "ORda@full")) ? std::to_string(metric_or_nan(rollout.result, "ORda@full")).substr(0, 4).c_str() : "-",
+                shown("CR@full").c_str(), shown("ORda@full").c_str(),
                 std::isfinite(metric_or_nan(rollout.result, "progress@full")) ? metric_or_nan(rollout.result, "progress@full") : 0.0,
                 sum.total, sum.decision_mse, sum.prediction_mse, used, per_step,
                 per_step * static_cast<double>(args.steps - step));
