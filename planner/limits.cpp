@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 namespace bevsim::planner {
@@ -11,6 +12,18 @@ namespace {
 constexpr double kLimitSlack = 1e-9;
 
 bool positive(double x) { return std::isfinite(x) && x > 0.0; }
+
+// `x` as the shortest text that reads back the same (up to 17 significant digits).
+std::string number(double x) {
+  std::ostringstream out;
+  for (int digits = 1; digits <= 17; ++digits) {
+    out.str("");
+    out.precision(digits);
+    out << x;
+    if (!std::isfinite(x) || std::strtod(out.str().c_str(), nullptr) == x) break;
+  }
+  return out.str();
+}
 
 }  // namespace
 
@@ -36,13 +49,15 @@ std::string Limits::validate() const {
   if (!positive(accel) || accel > 1e4) return "limits.accel: must be in (0, 1e4] m/s^2";
   if (!positive(decel) || decel > 1e4) return "limits.decel: must be in (0, 1e4] m/s^2";
   if (!std::isfinite(emergency_decel) || !(emergency_decel >= decel) || emergency_decel > 1e4)
-    return "limits.emergency_decel: must be >= limits.decel and at most 1e4 m/s^2";
+    return "limits.emergency_decel: must be >= limits.decel and at most 1e4 m/s^2 (it is " + number(emergency_decel) +
+           ", limits.decel " + number(decel) + ")";
   if (!positive(lat_accel) || lat_accel > 1e4) return "limits.lat_accel: must be in (0, 1e4] m/s^2";
   if (!std::isfinite(steer_max) || !(steer_max > 0.0) || !(steer_max < M_PI / 2))
     return "limits.steer_max: must be in (0, pi/2)";
   if (!(wheelbase >= 0.1 && wheelbase <= 100.0)) return "limits.wheelbase: must be in [0.1, 100] m";
   if (!std::isfinite(creep_speed) || !(creep_speed >= 0.0) || creep_speed > v_max)
-    return "limits.creep_speed: must be finite, >= 0 and at most limits.v_max";
+    return "limits.creep_speed: must be finite, >= 0 and at most limits.v_max (it is " + number(creep_speed) +
+           ", limits.v_max " + number(v_max) + ")";
   return "";
 }
 

@@ -18,8 +18,8 @@
 // offset) / (distance between knots)^2, so at walking pace it measures centimetre noise, not
 // steering (1 cm of lateral wiggle at 0.3 m/s and 0.1 s knots reads as kappa ~ 20 1/m, for a
 // car whose tightest circle is kappa ~ 0.2), and as v -> 0 it diverges. So below creep_speed the
-// heading may turn as fast as it could at creep_speed, kappa_max * creep_speed (0.23 rad/s, or
-// 1.3 degrees a tick, by default), however slowly the car rolls: a plan that leaves from rest or
+// heading may turn as fast as it could at creep_speed, kappa_max * creep_speed (0.28 rad/s, or
+// 1.6 degrees a tick, by default), however slowly the car rolls: a plan that leaves from rest or
 // creeps in a queue passes, and one that swings the heading to follow centimetre noise, or turns
 // on the spot, does not. At and above creep_speed it is exactly the bicycle's bound. A plan that
 // starts below creep_speed also leaves along its heading by construction (a departure, see
@@ -67,7 +67,13 @@ struct Limits {
   // m/s^2, bound on the lateral acceleration v^2 kappa. SUMO's vType has none: from_vtype
   // takes emergency_decel, the tyres' grip, which bounds the acceleration in every direction.
   double lat_accel = 9.0;
-  double steer_max = 0.6;  // rad, bound on |phi| of the kinematic bicycle, in (0, pi/2)
+  // rad, bound on |phi| of the kinematic bicycle, in (0, pi/2). 0.7 (40 degrees) is the most a
+  // passenger car's inner front wheel locks (38-40 degrees), and what SUMO's own junctions need:
+  // netconvert rounds corners with a 4 m radius (default.junctions.radius), and the lane centre
+  // of a right turn bends at about 4 m, which the default passenger (3 m wheelbase) drives at
+  // 0.64-0.69 rad. At 0.6 (4.4 m) idm's plans through every such turn of the generated family
+  // were `soft` (0.35-0.55 m off the lane centre, 180 of its 185 non-ok decisions).
+  double steer_max = 0.7;
   double wheelbase = 3.0;  // m, bicycle wheelbase L used for phi (kWheelbasePerLength * length)
   // m/s, >= 0: below it the ego creeps: its heading may turn as fast as at creep_speed, and a
   // plan that starts slower leaves along its heading (see the top of the file).

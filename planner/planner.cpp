@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <cstdlib>
 #include <sstream>
 
 namespace bevsim::planner {
@@ -211,10 +213,109 @@ Trajectory braking_trajectory(const Eigen::Vector2d& p0, const Eigen::Vector2d& 
 
 PlanResult plan(const PlanRequest& request) { return Planner().plan(request); }
 
+namespace {
+
+int severity(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::ok: return 0;
+    case PlanStatus::soft: return 1;
+    case PlanStatus::stretched: return 2;
+    case PlanStatus::infeasible: return 3;
+    case PlanStatus::invalid_input: return 4;
+  }
+  return 4;
+}
+
+// The waypoints [begin, end) of `request`, with their durations.
+PlanRequest waypoint_slice(const PlanRequest& request, std::size_t begin, std::size_t end) {
+  PlanRequest part;
+  part.limits = request.limits;
+  part.fallback = request.fallback;
+  part.dt_s = request.dt_s;
+  part.waypoints.assign(request.waypoints.begin() + begin, request.waypoints.begin() + end);
+  if (!request.durations.empty())
+    part.durations.assign(request.durations.begin() + begin, request.durations.begin() + end);
+  return part;
+}
+
+// Waypoints in a halt: three, 0.2 s at rest. Two within kStopRadius of each other are also a
+// creep at up to 0.02 m/s (idm's last metres to a stop), which a split would make jerky.
+constexpr int kHaltWaypoints = 3;
+
+// A rest between moving waypoints: the first run [s, e] (e >= s + kHaltWaypoints - 1) of
+// waypoints within `radius` of w[s] that moving waypoints follow, and that does not start the
+// request (a wait, which plan_between_rests handles). Returns e, or -1 when there is none.
+int halt_end(const PlanRequest& request, double radius) {
+  const std::vector<Eigen::Vector2d>& w = request.waypoints;
+  const int M = static_cast<int>(w.size());
+  int s = 0;
+  while (s < M && (w[s] - request.p0).norm() <= radius) ++s;  // a wait at the start
+  for (; s + 1 < M; ++s) {
+    int e = s;
+    while (e + 1 < M && (w[e + 1] - w[s]).norm() <= radius) ++e;
+    if (e + 1 == M) return -1;  // a run that reaches the end is a stop
+    if (e - s + 1 >= kHaltWaypoints) return e;
+  }
+  return -1;
+}
+
+}  // namespace
+
 PlanResult Planner::plan(const PlanRequest& request) {
   PlanResult result;
   result.error = validate(request);
   if (!result.error.empty()) return result;
+  const int e = halt_end(request, std::min(kStopRadius, request.fallback.waypoint_tolerance));
+  if (e < 0 || std::getenv("NOHALT")) return plan_between_rests(request);
+
+  // A halt: stop at the rest, then leave it.
+  PlanRequest to_rest = waypoint_slice(request, 0, e + 1);
+  to_rest.p0 = request.p0;
+  to_rest.v0 = request.v0;
+  to_rest.a0 = request.a0;
+  to_rest.theta0 = request.theta0;
+  to_rest.v_final = Eigen::Vector2d::Zero();
+  PlanResult first = plan_between_rests(to_rest);
+  const double horizon = request.durations.empty()
+                             ? request.dt_s * static_cast<double>(request.waypoints.size())
+                             : std::accumulate(request.durations.begin(), request.durations.end(), 0.0);
+  std::vector<Piece> pieces = first.trajectory.pieces();
+  const Eigen::Vector2d rest = first.trajectory.position(first.trajectory.duration());
+  const double rest_theta = first.trajectory.evaluate(first.trajectory.duration()).theta;
+  if (first.status == PlanStatus::infeasible) {
+    // The braking fallback, standing for the rest of the horizon.
+    Piece standing;
+    standing.duration = std::max(horizon - first.trajectory.duration(), 1e-3);
+    standing.coeffs.col(0) = rest;
+    pieces.push_back(standing);
+    first.trajectory = Trajectory(std::move(pieces), first.trajectory.initial_theta(), request.limits.wheelbase);
+    first.cost = first.trajectory.jerk_cost();
+    return first;
+  }
+  PlanRequest leave = waypoint_slice(request, e + 1, request.waypoints.size());
+  leave.p0 = rest;
+  leave.a0 = Eigen::Vector2d::Zero();
+  leave.theta0 = rest_theta;
+  leave.v_final = request.v_final;
+  leave.a_final = request.a_final;
+  PlanResult second = plan(leave);  // it may halt again
+  const std::vector<Piece>& after = second.trajectory.pieces();
+  pieces.insert(pieces.end(), after.begin(), after.end());
+  PlanResult& worse = severity(second.status) > severity(first.status) ? second : first;
+  result.status = worse.status;
+  result.soft_weight = worse.soft_weight;
+  result.time_scale = worse.time_scale;
+  result.free_end = worse.free_end;
+  result.hard_knots = worse.hard_knots;
+  result.trajectory = Trajectory(std::move(pieces), first.trajectory.initial_theta(), request.limits.wheelbase);
+  result.cost = first.cost + second.cost;
+  result.max_deviation = std::max(first.max_deviation, second.max_deviation);
+  result.solves = first.solves + second.solves;
+  return result;
+}
+
+PlanResult Planner::plan_between_rests(const PlanRequest& request) {
+  PlanResult result;
 
   const Limits& limits = request.limits;
   const FallbackOptions& fallback = request.fallback;

@@ -12,7 +12,7 @@
 //               when none meets them and the end velocity was estimated (v_final empty, and no
 //               stop), the soft weights are tried again with the end velocity free: a horizon
 //               that ends inside a turn tighter than the car steers (SUMO's grids turn right on
-//               radii of about 4 m, and the default passenger's tightest is 4.4 m) fixes an end
+//               radii of about 4 m, close to the default passenger's tightest, 3.6 m) fixes an end
 //               pose that no feasible path reaches, while the path that ends a little wider is
 //               one a car drives (the ego replans long before it gets there);
 //   stretched   (3) all durations scaled by a factor > 1 (smallest first), hard waypoints, then
@@ -38,6 +38,14 @@
 //         on the last waypoint (free end acceleration: drivers brake until the last step),
 //         then it stands there;
 //   all   standing and asked to stand: a single standing piece, nothing solved (solves 0).
+//   halt  waypoints that repeat between moving ones (a stop and go within the horizon: a red
+//         light that turns green, a queue that moves on): the request is split there into a
+//         plan that stops at the rest and one that leaves from it (a wait, then a departure
+//         along the heading it stopped with), joined into one trajectory. Its status is the
+//         worse of the two (ok < soft < stretched < infeasible); max_deviation, cost and solves
+//         cover both, soft_weight, time_scale, free_end and hard_knots are those of the part
+//         that set the status. When the part up to the rest is infeasible, the plan is its
+//         braking fallback (which stops at the rest, up to emergency_decel), then standing.
 //
 // Departure: when the min-jerk part starts slower than limits.creep_speed (and has >= 2
 // pieces), it is a departure along theta0 (MinJerkProblem::depart_heading): across the
@@ -132,6 +140,9 @@ class Planner {
   PlanResult plan(const PlanRequest& request);
 
  private:
+  // plan() of a valid request that has no rest between moving waypoints.
+  PlanResult plan_between_rests(const PlanRequest& request);
+
   MinJerkSolver solver_;
   MinJerkProblem problem_;  // the attempt being solved, rebuilt in place
 };

@@ -232,11 +232,12 @@ TEST(Plan, RungSoftZigZagWaypointsMeetTheLimitsFartherThanTheTolerance) {
 TEST(Plan, RungSoftWithAFreeEndForAHorizonThatEndsInsideATooTightTurn) {
   // idm's request at 9.0 s of family777-000 (`make-scenarios.sh family 777 8`), in its own frame:
   // braking from 11.4 m/s into a right turn whose smoothed lane centre bends at a radius of about
-  // 4 m, tighter than the default passenger steers (tan(0.6) / 3 m: 4.4 m), and the horizon ends
+  // 4 m, tighter than a passenger that steers 0.6 rad (3 m / tan(0.6): 4.4 m), and the horizon ends
   // inside it. With the estimated end velocity the end pose is one that no path within the
   // steering bound reaches, however soft the waypoints or slow the timing; with the end velocity
   // free, a path that ends a little wider meets every limit.
   PlanRequest r;
+  r.limits.steer_max = 0.6;
   r.v0 = Vector2d(11.358, 0.058);
   r.a0 = Vector2d(-2.312, 0.222);
   r.theta0 = 0.00511;
@@ -317,7 +318,7 @@ TEST(Limits, FromVtypeMirrorsSumosPassenger) {
   EXPECT_DOUBLE_EQ(sumo.emergency_decel, 9.0);
   EXPECT_DOUBLE_EQ(sumo.lat_accel, 9.0);
   EXPECT_DOUBLE_EQ(sumo.wheelbase, 3.0);  // 0.6 * length
-  EXPECT_NEAR(sumo.max_curvature(), std::tan(0.6) / 3.0, 1e-15);
+  EXPECT_NEAR(sumo.max_curvature(), std::tan(0.7) / 3.0, 1e-15);  // a turn of 3.6 m
   // The defaults are that vType.
   const Limits defaults;
   EXPECT_DOUBLE_EQ(defaults.accel, sumo.accel);
@@ -611,6 +612,41 @@ TEST(Plan, ReusedPlannerGivesBitIdenticalResults) {
     }
     EXPECT_EQ(a.cost, b.cost);
   }
+}
+
+TEST(Plan, HaltStopsAtTheRestThenLeavesItWithinOneHorizon) {
+  // SUMO's driver brakes from 4.6 m/s at 4.5 m/s^2 to a stop, stands for 1.6 s (a light turns
+  // green, a queue moves on) and leaves at 2.5 m/s^2, all within the 4 s window. One quintic
+  // through the repeated points rolls backwards and turns round (family777-000 at t = 95 s,
+  // where track's plans were infeasible for 2 s); split at the rest, both halves are exact.
+  const double theta0 = -2.3;
+  const Vector2d h(std::cos(theta0), std::sin(theta0));
+  PlanRequest r;
+  r.p0 = Vector2d(806.0, 247.0);
+  r.theta0 = theta0;
+  r.v0 = 4.6 * h;
+  r.a0 = -4.5 * h;
+  EulerDriver driver{r.p0, h, 4.6};
+  int standing = 0;
+  for (int i = 1; i <= 40; ++i) {
+    const bool stopped = driver.speed == 0.0 && standing < 16;
+    if (stopped) ++standing;
+    r.waypoints.push_back(driver.step(stopped ? 0.0 : standing == 0 ? -4.5 : 2.5));
+  }
+  ASSERT_EQ(standing, 16);
+  const Vector2d rest = r.waypoints[12];
+  ASSERT_EQ(r.waypoints[11], rest);  // the speed reached 0 at the 11th step
+  const PlanResult result = plan(r);
+  ASSERT_EQ(result.status, PlanStatus::ok) << result.hard_knots.violations(r.limits);
+  EXPECT_EQ(result.solves, 2);
+  const HeadingStats stats = heading_stats(result.trajectory, theta0, 4.0);
+  EXPECT_EQ(stats.min_forward_speed, 0.0);
+  EXPECT_LT(stats.max_turn, 1e-9);
+  for (double t : {1.2, 1.8, 2.4}) EXPECT_LT((result.trajectory.position(t) - rest).norm(), 1e-9) << t;
+  EXPECT_GT(result.trajectory.evaluate(3.5).v, 0.5);  // it left again
+  EXPECT_NEAR(result.trajectory.duration(), 4.0, 1e-9);
+  EXPECT_LT((result.trajectory.position(4.0) - r.waypoints.back()).norm(), 1e-9);
+  EXPECT_LT(result.max_deviation, 1e-6);
 }
 
 TEST(Planner, ReuseAllocatesOnlyTheReturnedTrajectory) {
