@@ -50,6 +50,19 @@ class RequestReader {
     return value;
   }
 
+  // Refuses a key of `object` (at `field`) that is not one of `known`.
+  void only_keys(const json& object, const std::string& field, std::initializer_list<const char*> known) const {
+    for (const auto& item : object.items()) {
+      std::string names;
+      bool found = false;
+      for (const char* k : known) {
+        found = found || item.key() == k;
+        names += (names.empty() ? "" : ", ") + std::string(k);
+      }
+      if (!found) fail(field + "." + item.key(), "unknown; known: " + names);
+    }
+  }
+
   double number(const json& parent, const std::string& key, const std::string& field) const {
     if (!parent.is_object() || !parent.contains(key)) fail(field, "missing");
     return finite(parent.at(key), field);
@@ -72,6 +85,7 @@ class RequestReader {
 
     planner::PlanRequest request;
     const json& initial = object(doc, "initial", "initial");
+    only_keys(initial, "initial", {"x", "y", "vx", "vy", "ax", "ay", "theta"});
     request.p0 = {number(initial, "x", "initial.x"), number(initial, "y", "initial.y")};
     request.v0 = {number(initial, "vx", "initial.vx"), number(initial, "vy", "initial.vy")};
     if (initial.contains("ax") || initial.contains("ay")) {
@@ -98,6 +112,7 @@ class RequestReader {
 
     if (doc.contains("final")) {
       const json& final_state = object(doc, "final", "final");
+      only_keys(final_state, "final", {"vx", "vy"});
       request.v_final = Eigen::Vector2d(number(final_state, "vx", "final.vx"),
                                         number(final_state, "vy", "final.vy"));
     }
@@ -115,6 +130,13 @@ class RequestReader {
           {"creep_speed", &planner::Limits::creep_speed},
       };
       const json& limits = object(doc, "limits", "limits");
+      // A default that a given limit rules out follows it, as Limits::from_vtype does: a slow
+      // v_max caps the creep speed, and a hard decel raises the emergency one.
+      if (!limits.contains("creep_speed") && limits.contains("v_max") && limits["v_max"].is_number())
+        request.limits.creep_speed = std::min(request.limits.creep_speed, limits["v_max"].get<double>());
+      if (!limits.contains("emergency_decel") && limits.contains("decel") && limits["decel"].is_number())
+        request.limits.emergency_decel =
+            std::max(request.limits.emergency_decel, limits["decel"].get<double>());
       for (const auto& item : limits.items()) {
         const std::string& key = item.key();
         const std::string field = "limits." + key;
@@ -153,6 +175,7 @@ class RequestReader {
 };
 
 int run_plan(const std::string& in_path, const std::string& out_path, double sample_dt) {
+  if (in_path.empty()) throw Error("--in: the file name is empty");
   check_distinct_files({{"--in", in_path}, {"--out", out_path, true}});
   if (!std::isfinite(sample_dt) || !(sample_dt > 0.0)) {
     throw Error("--sample-dt: must be a finite number > 0");
@@ -209,10 +232,12 @@ const CommandRegistration reg(
       auto sample_dt = std::make_shared<double>(0.1);
       app.add_option("--in", *in_path, "request JSON: initial state, waypoints, dt, [limits]")
           ->required();
-      app.add_option("--out", *out_path, "where to write the trajectory JSON (default: stdout)");
+      CLI::Option* out = app.add_option("--out", *out_path, "where to write the trajectory JSON (default: stdout)");
       app.add_option("--sample-dt", *sample_dt, "sampling period of the output, s")
           ->capture_default_str();
-      return [in_path, out_path, sample_dt]() -> int {
+      return [in_path, out_path, sample_dt, out]() -> int {
+        if (out->count() > 0 && out_path->empty())
+          throw Error("--out: the file name is empty (leave --out out to write to stdout)");
         return run_plan(*in_path, *out_path, *sample_dt);
       };
     });

@@ -87,18 +87,20 @@ int regress_command(const RegressArgs& args) {
   if (args.policy.rfind("gpt:", 0) == 0) files.push_back({"the model", args.policy.substr(4)});
   check_distinct_files(files);
   check_sumo_args_spare(suite, files);
+  // The ranks of one mpirun write the same outputs together (rank 0 the merged ones).
+  const OutputLock lock = mpi.size > 1 ? OutputLock::shared : OutputLock::exclusive;
   nlohmann::json baseline;
   if (args.update_baseline) {
-    prepare_output_file(args.baseline, "--baseline");
+    prepare_output_file(args.baseline, "--baseline", lock);
   } else {
     baseline = read_json_file(args.baseline, "baseline");
     check_baseline(results_from_json(baseline, args.baseline), policy_name, suite.name,
                    args.baseline);
     if (sharded) baseline = baseline_for_items(baseline, all_items);
   }
-  prepare_output_dir(args.out, "--out");
+  prepare_output_dir(args.out, "--out", lock);
   check_output_names(args.out, suite);
-  if (!args.junit.empty()) prepare_output_file(args.junit, "--junit");
+  if (!args.junit.empty()) prepare_output_file(args.junit, "--junit", lock);
 
   RunOptions options;
   options.keep_paths = true;
@@ -182,14 +184,17 @@ const CommandRegistration regress_registration(
       add_timeout_option(app, args->timeout_s);
       add_background_option(app, args->background);
       app.add_option("--out,-o", args->out, "output folder for results.json and run.json")->capture_default_str();
-      app.add_option("--junit", args->junit, "also write a JUnit XML report here");
+      CLI::Option* junit = app.add_option("--junit", args->junit, "also write a JUnit XML report here");
       app.add_option("--shard", args->shard, "run only the deterministic slice i/n (e.g. 2/4)");
       add_device_option(app, args->device, "torch device for gpt policies");
       app.add_flag("--update-baseline", args->update_baseline, "write the results as the new baseline (atomically)");
       app.add_flag("--allow-new", args->allow_new,
                    "scenarios and metrics that the baseline lacks are listed, not findings (a "
                    "growing suite)");
-      return [args] { return regress_command(*args); };
+      return [args, junit] {
+        if (junit->count() > 0 && args->junit.empty()) throw Error("--junit: the file name is empty");
+        return regress_command(*args);
+      };
     });
 
 struct MergeArgs {

@@ -197,6 +197,7 @@ void check_output_names(const std::string& out, const Suite& suite) {
 // 90 ms of CPU, a tenth of a short GPT run. Sanitizer builds exit normally, so that
 // LeakSanitizer still runs.
 [[noreturn]] void leave(int code) {
+  release_output_locks();
   std::cout.flush();
   std::cerr.flush();
   std::fflush(nullptr);

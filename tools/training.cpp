@@ -43,7 +43,7 @@ void remove_stale_temporaries(const std::string& path, const std::string& comman
 }
 
 void truncate_curves(const std::string& csv_path, const std::string& header, std::int64_t step) {
-  std::istringstream in(read_file(csv_path));
+  std::istringstream in(read_regular_file(csv_path, "the curves file"));  // a FIFO would block
   std::string line, kept = header + "\n";
   const auto fields = [](const std::string& row) { return std::count(row.begin(), row.end(), ',') + 1; };
   while (std::getline(in, line)) {

@@ -1,5 +1,8 @@
 #include "sim/world/io.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +12,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
 
 #include "sim/world/error.hpp"
@@ -186,9 +191,83 @@ void probe_writable(const std::string& dir, const std::string& what) {
   ::unlink(probe.c_str());
 }
 
+// The output locks this process holds, by resolved path. They live until the process exits (the
+// kernel drops a flock with its last descriptor), except that a lock file beside an output file is
+// removed at a normal exit by the process that made it, not by a worker forked from it.
+class OutputLocks {
+ public:
+  static OutputLocks& instance() {
+    static OutputLocks locks;
+    return locks;
+  }
+  // Locks `lock_path` (a folder, or the lock file to create) for `shown`, unless this process
+  // already holds it.
+  void take(const std::string& lock_path, bool is_lock_file, OutputLock kind, const std::string& shown,
+            const std::string& what) {
+    std::lock_guard<std::mutex> guard(mutex_);
+    if (held_.count(lock_path)) return;
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      const int fd = is_lock_file ? ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)
+                                  : ::open(lock_path.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+      if (fd < 0)
+        throw Error(what + ": " + shown + ": cannot open " + (is_lock_file ? "its lock file " + lock_path : "the folder") +
+                    " to lock it: " + std::strerror(errno));
+      if (::flock(fd, (kind == OutputLock::shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) {
+        const int err = errno;
+        ::close(fd);
+        if (err == EWOULDBLOCK)
+          throw Error(what + ": " + shown +
+                      ": in use by another bevsim command, which is writing it now; wait for it to end or "
+                      "choose another " + what);
+        throw Error(what + ": " + shown + ": cannot lock it: " + std::strerror(err));
+      }
+      // A lock file that its last holder removed between our open and our lock is not the one
+      // at `lock_path` any more: open the new one.
+      struct stat opened {}, named {};
+      if (is_lock_file && (::fstat(fd, &opened) != 0 || ::stat(lock_path.c_str(), &named) != 0 ||
+                           opened.st_ino != named.st_ino || opened.st_dev != named.st_dev)) {
+        ::close(fd);
+        continue;
+      }
+      held_[lock_path] = Held{fd, is_lock_file, ::getpid()};
+      return;
+    }
+    throw Error(what + ": " + shown + ": cannot lock it: its lock file " + lock_path + " keeps being replaced");
+  }
+  ~OutputLocks() { release(); }
+  void release() {
+    std::lock_guard<std::mutex> guard(mutex_);
+    for (const auto& [path, held] : held_) {
+      // A shared lock file stays while another rank holds it.
+      if (held.lock_file && held.owner == ::getpid() && ::flock(held.fd, LOCK_EX | LOCK_NB) == 0)
+        ::unlink(path.c_str());
+      ::close(held.fd);
+    }
+    held_.clear();
+  }
+
+ private:
+  struct Held {
+    int fd;
+    bool lock_file;
+    pid_t owner;
+  };
+  std::mutex mutex_;
+  std::map<std::string, Held> held_;
+};
+
+std::string resolved_path(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::path r = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+  if (ec) r = std::filesystem::absolute(path).lexically_normal();
+  return r.string();
+}
+
 }  // namespace
 
-void prepare_output_dir(const std::string& dir, const std::string& what) {
+void release_output_locks() { OutputLocks::instance().release(); }
+
+void prepare_output_dir(const std::string& dir, const std::string& what, OutputLock lock) {
   namespace fs = std::filesystem;
   if (dir.empty()) throw Error(what + ": the output folder is empty");
   std::error_code ec;
@@ -200,9 +279,10 @@ void prepare_output_dir(const std::string& dir, const std::string& what) {
   fs::create_directories(dir, ec);
   if (ec) throw Error(what + ": " + dir + ": cannot create the folder: " + ec.message());
   probe_writable(dir, what);
+  OutputLocks::instance().take(resolved_path(dir), false, lock, dir, what);
 }
 
-void prepare_output_file(const std::string& path, const std::string& what) {
+void prepare_output_file(const std::string& path, const std::string& what, OutputLock lock) {
   namespace fs = std::filesystem;
   if (path.empty()) throw Error(what + ": the output file name is empty");
   if (path.back() == '/') throw Error(what + ": " + path + ": ends with `/`, so it names a folder; give a file name");
@@ -217,6 +297,11 @@ void prepare_output_file(const std::string& path, const std::string& what) {
   fs::create_directories(folder, ec);
   if (ec) throw Error(what + ": " + path + ": cannot create its folder: " + ec.message());
   probe_writable(folder, what + ": " + path);
+  const std::filesystem::path file = resolved_path(path);
+  constexpr std::size_t kLongestName = 255 - 6;  // "." and ".lock" around it
+  const std::string lock_file =
+      (file.parent_path() / ("." + file.filename().string().substr(0, kLongestName) + ".lock")).string();
+  OutputLocks::instance().take(lock_file, true, lock, path, what);
 }
 
 void check_distinct_files(const std::vector<NamedPath>& paths) {

@@ -66,10 +66,23 @@ std::string path_inside(const std::string& dir, const std::string& relative);
 // Makes the output folder `dir` (and its parents) and checks, by creating and removing a probe
 // file, that files can be written in it, before any work is done. Throws bevsim::Error
 // "<what>: <dir>: why" (`what` is the flag, e.g. "--out"): not a folder, read-only, no space.
-void prepare_output_dir(const std::string& dir, const std::string& what);
+// It then locks the folder (flock on the folder itself, held until the process exits) so that
+// two bevsim commands never write the same outputs at once: the second one gets "<what>: <dir>:
+// in use by another bevsim command". The lock is per process tree: a folder this process (or
+// the parent that forked it) already holds is not locked again. The ranks of one `mpirun` share
+// their outputs: they pass `OutputLock::shared`, which admits other shared holders only.
+enum class OutputLock { exclusive, shared };
+void prepare_output_dir(const std::string& dir, const std::string& what,
+                        OutputLock lock = OutputLock::exclusive);
 
 // The same for an output file: `path` must not be a folder, and its folder must be writable.
-void prepare_output_file(const std::string& path, const std::string& what);
+// Its lock is the hidden file `.<name>.lock` beside it, removed at a normal exit (one left by a
+// killed command is taken over by the next).
+void prepare_output_file(const std::string& path, const std::string& what,
+                         OutputLock lock = OutputLock::exclusive);
+// Drops every output lock of this process and removes its lock files, for an exit that skips
+// static destructors (std::_Exit). Later prepare_output_* calls lock again.
+void release_output_locks();
 
 // A file a command reads or writes, named by the flag that gave it ("--out", "--data",
 // "the baseline", "<out>/results.json").

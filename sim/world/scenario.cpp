@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -281,7 +282,12 @@ const std::set<std::string>& owned_sumo_options() {
                                               "--print-options",
                                               "--remote-port",
                                               "--num-clients",
-                                              "--abs-rand"};  // SUMO's synonym of --random
+                                              "--abs-rand",  // SUMO's synonym of --random
+                                              // the ego's moveToXY needs the junctions' lanes
+                                              // (without, libsumo 1.15 segfaults placing it) and
+                                              // lanes at all (mesosim has none)
+                                              "--no-internal-links",
+                                              "--mesosim"};
   return owned;
 }
 
@@ -354,6 +360,61 @@ void check_ego_edges(const Reader& scenario, const EgoSpec& ego, const std::stri
   if (!ego.from.empty()) check("from", ego.from);
   if (!ego.to.empty()) check("to", ego.to);
   for (const std::string& edge : ego.route) check("route", edge);
+}
+
+// The attribute `name="..."` of the XML tag that starts at `at` (up to its `>`), or "" when the
+// tag has none. SUMO writes attributes double-quoted.
+std::string tag_attribute(const std::string& xml, std::size_t at, const std::string& name) {
+  const std::size_t end = xml.find('>', at);
+  const std::string tag = xml.substr(at, end == std::string::npos ? std::string::npos : end - at);
+  const std::string key = " " + name + "=\"";
+  const std::size_t value_at = tag.find(key);
+  if (value_at == std::string::npos) return "";
+  const std::size_t value_end = tag.find('"', value_at + key.size());
+  return value_end == std::string::npos ? "" : tag.substr(value_at + key.size(), value_end - value_at - key.size());
+}
+
+// The number of lanes of edge `edge` in a network's XML, or -1 when the edge is not found.
+int edge_lane_count(const std::string& xml, const std::string& edge) {
+  for (std::size_t at = xml.find("<edge "); at != std::string::npos; at = xml.find("<edge ", at + 6)) {
+    if (tag_attribute(xml, at, "id") != edge) continue;
+    const std::size_t end = xml.find("</edge>", at);
+    int lanes = 0;
+    for (std::size_t lane = xml.find("<lane ", at); lane != std::string::npos && lane < end;
+         lane = xml.find("<lane ", lane + 6))
+      ++lanes;
+    return lanes;
+  }
+  return -1;
+}
+
+// The ego that bevsim adds must not clash with what the files already give SUMO: an id that a
+// routes file departs too, or a lane index that its first edge does not have. SUMO would refuse
+// either at run time, naming neither the scenario nor the field.
+void check_added_ego(const Reader& scenario, const Scenario& s) {
+  const Reader r(scenario.file(), scenario.at("ego"));
+  for (const std::string& routes : s.routes) {
+    if (routes.size() > 3 && routes.compare(routes.size() - 3, 3, ".gz") == 0) continue;
+    const std::string xml = read_file(routes);
+    for (const char* element : {"<vehicle ", "<trip ", "<flow ", "<person ", "<container "})
+      for (std::size_t at = xml.find(element); at != std::string::npos; at = xml.find(element, at + 1))
+        if (tag_attribute(xml, at, "id") == s.ego.id)
+          r.fail(r.has("id") ? r.at("id") : scenario.at("ego"), "ego.id",
+                 "`" + s.ego.id + "` is also a " + std::string(element + 1, std::strlen(element) - 2) + " of " + routes +
+                     "; bevsim adds the ego under this id, so give another one (or drop route:/from:/to: to drive that " +
+                     "vehicle)");
+  }
+  const bool lane_index = !s.ego.depart_lane.empty() &&
+                          s.ego.depart_lane.find_first_not_of("0123456789") == std::string::npos;
+  const std::string first_edge = s.ego.route.empty() ? s.ego.from : s.ego.route.front();
+  if (!lane_index || first_edge.empty() || s.network.size() < 3 ||
+      s.network.compare(s.network.size() - 3, 3, ".gz") == 0)
+    return;
+  const int lanes = edge_lane_count(read_file(s.network), first_edge);
+  if (lanes > 0 && std::stoi(s.ego.depart_lane) >= lanes)
+    r.fail(r.at("depart_lane"), "ego.depart_lane",
+           "lane " + s.ego.depart_lane + " is not on the ego's first edge `" + first_edge + "`, which has " +
+               std::to_string(lanes) + (lanes == 1 ? " lane (index 0)" : " lanes (0 to " + std::to_string(lanes - 1) + ")"));
 }
 
 // `checks:`, a mapping of metric to bounds: `red_light: {max: 0}`, `progress@full: {min: 100}`.
@@ -476,7 +537,10 @@ Scenario read_scenario(const std::string& path, const YAML::Node& root) {
     if (owned_sumo_options().count(sumo_option_name(arg)))
       r.fail(r.at("sumo_args"), "sumo_args", "`" + arg + "` is set by bevsim itself, or would keep SUMO from running the scenario");
   check_sumo_outputs(r, s);
-  if (!s.ego.existing) check_ego_edges(r, s.ego, s.network);
+  if (!s.ego.existing) {
+    check_ego_edges(r, s.ego, s.network);
+    check_added_ego(r, s);
+  }
   s.checks = read_checks(r);
   try {
     s.validate();

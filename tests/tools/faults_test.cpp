@@ -184,6 +184,27 @@ TEST(Faults, RunSigintOfTheGroupStopsEveryWorkerAndDiesOfSigint) {
   EXPECT_EQ(leftovers(out), std::vector<std::string>{});
 }
 
+// Two commands on one output: the second is refused while the first writes it (W4 of the ninth
+// hostile run: a second record removed the first one's part logs), and runs once it has ended.
+TEST(Faults, ASecondCommandOnTheSameOutIsRefusedWhileTheFirstRuns) {
+  const std::string suite = short_suite(), out = tmp("locked"), log = tmp("locked.log");
+  const std::string busy = tmp("busy.yaml");  // 30 runs of idm on the highway: seconds of work
+  std::ofstream(busy) << "name: busy\nscenarios: [" << kRoot << "/scenarios/highway/highway.yaml]\nseeds: [1";
+  for (int seed = 2; seed <= 30; ++seed) std::ofstream(busy, std::ios::app) << ", " << seed;
+  std::ofstream(busy, std::ios::app) << "]\n";
+  fs::remove_all(out);
+  const pid_t pid = spawn_bevsim({"run", busy, "--policy", "idm", "-j", "1", "--out", out}, log);
+  ASSERT_TRUE(wait_until([&] { return group_members(pid).size() >= 2; }, 60.0)) << read_file(log);
+  for (const char* policy : {"idm", "cv"}) {
+    EXPECT_EQ(run_bevsim("run " + suite + " --policy " + policy + " --duration 2 --out " + out, log + ".2"), 2);
+    EXPECT_TRUE(log_has(log + ".2", "--out: " + out + ": in use by another bevsim command")) << read_file(log + ".2");
+  }
+  ::kill(-pid, SIGINT);
+  reap(pid, 20.0);
+  EXPECT_TRUE(group_members(pid).empty());
+  ASSERT_EQ(run_bevsim("run " + suite + " --policy cv --duration 2 --out " + out, log + ".3"), 0) << read_file(log + ".3");
+}
+
 TEST(Faults, RegressSigkillAndSigintOfTheParentThenARerunWritesTheBaseline) {
   const std::string suite = short_suite(), out = tmp("regress"), base = tmp("base/baseline.json"),
                     log = tmp("regress.log");
@@ -325,6 +346,12 @@ TEST(Faults, TrainSigintSavesACheckpointExitsZeroAndResumes) {
                                   "--val-every", "1000", "--save-every", "1000", "--steps", "100000", "--out", model},
                                  log);
   ASSERT_TRUE(wait_until([&] { return log_has(log, "step      3  train"); }, 120.0)) << read_file(log);
+  // Another train into the same --out is refused while this one runs (its lock file is beside
+  // the model), and gone once it has ended.
+  EXPECT_EQ(run_bevsim("train --data " + data + kTrainArgs + " --steps 5 --out " + model, log + ".other"), 2);
+  EXPECT_TRUE(log_has(log + ".other", "--out: " + model + ": in use by another bevsim command"))
+      << read_file(log + ".other");
+  EXPECT_TRUE(fs::exists(tmp("int/.model.pt.lock")));
   ::kill(pid, SIGINT);
   const int status = reap(pid, 60.0);
   ASSERT_TRUE(WIFEXITED(status)) << read_file(log);
@@ -337,6 +364,7 @@ TEST(Faults, TrainSigintSavesACheckpointExitsZeroAndResumes) {
   EXPECT_EQ(rows, one_to(stopped_at));
   EXPECT_TRUE(log_has(log, "saved " + model + " at step " + std::to_string(stopped_at))) << read_file(log);
   EXPECT_EQ(leftovers(tmp("int")), std::vector<std::string>{});
+  EXPECT_FALSE(fs::exists(tmp("int/.model.pt.lock")));
   const std::string more = std::to_string(stopped_at + 2);
   ASSERT_EQ(run_bevsim("train --data " + data + kTrainArgs + " --steps " + more + " --resume --out " + model, log + ".2"),
             0)
