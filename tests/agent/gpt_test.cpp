@@ -278,7 +278,7 @@ TEST(GptTrainer, TinyOverfitsAHandfulOfSamples) {
   EXPECT_EQ(trainer.step(), 450);
   EXPECT_LT(last.decision_mse, 2e-3) << "first " << first.decision_mse;
   EXPECT_LT(last.prediction_mse, 0.1 * empty_dyn_mse(batch, c)) << "first " << first.prediction_mse;
-  EXPECT_LT(last.total, first.total / 50.0);
+  EXPECT_LT(last.total, first.total / 40.0);  // 1/49.6 to 1/60 on the machines seen (BLAS kernels differ)
   // In metres: the plan of sample 2 at its last step is close to the label.
   const auto& s = batch[2];
   const GptOutputs out = trainer.model().forward(s.bev.data(), s.motion.data(), c.context_steps);
