@@ -239,7 +239,7 @@ YAML
 
 # netconvert options for OpenStreetMap imports (passenger-car networks).
 osm_netconvert_opts=(--geometry.remove --ramps.guess --junctions.join --tls.guess-signals --tls.discard-simple
-  --tls.join --remove-edges.isolated --keep-edges.by-vclass passenger --no-warnings true)
+  --tls.join --remove-edges.isolated --keep-edges.by-vclass passenger --no-turnarounds true --no-warnings true)
 
 osm() {  # osm DIR SEED N [OSMDIR]
   local dir=$1 seed=$2 n=$3 osmdir=${4:-$here/scenarios/osm}
