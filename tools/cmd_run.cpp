@@ -2,8 +2,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
 #include "sim/loop/runner.hpp"
+#include "sim/world/error.hpp"
 #include "sim/world/io.hpp"
 #include "tools/command.hpp"
 #include "tools/common.hpp"
@@ -49,6 +51,11 @@ int run_command(const RunArgs& args) {
   options.duration_s = args.duration_s;
   options.decide_every = args.decide_every;
   options.gui = args.gui;
+  // sumo-gui without a display retries its connection for a minute and then dies of SIGPIPE.
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if (args.gui && (display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0'))
+    throw bevsim::Error("--gui: no display to show sumo-gui on (neither DISPLAY nor WAYLAND_DISPLAY is set)");
   options.keep_paths = true;
   options.background = background_override(args.background);
 

@@ -388,22 +388,53 @@ int edge_lane_count(const std::string& xml, const std::string& edge) {
   return -1;
 }
 
+// What in `files` (routes or additional files) departs a vehicle of id `id`: "trip of FILE" for a
+// <vehicle> or <trip> of that id, or for the <flow> whose vehicles are `<flow id>.<n>`; nullopt
+// when none does. Compressed files are not read, and count as departing it (SUMO will tell).
+std::optional<std::string> departing_element(const std::vector<std::string>& files, const std::string& id) {
+  for (const std::string& file : files) {
+    if (file.size() > 3 && file.compare(file.size() - 3, 3, ".gz") == 0) return file + " (compressed, not read)";
+    const std::string xml = read_file(file);
+    for (const char* element : {"<vehicle ", "<trip ", "<flow "})
+      for (std::size_t at = xml.find(element); at != std::string::npos; at = xml.find(element, at + 1)) {
+        const std::string name = tag_attribute(xml, at, "id");
+        const bool flow_member = std::strcmp(element, "<flow ") == 0 && id.size() > name.size() + 1 &&
+                                 id.compare(0, name.size() + 1, name + ".") == 0 &&
+                                 id.find_first_not_of("0123456789", name.size() + 1) == std::string::npos;
+        if (name == id || flow_member) return std::string(element + 1, std::strlen(element) - 2) + " of " + file;
+      }
+  }
+  return std::nullopt;
+}
+
+// An ego that the routes files depart (`id:` alone) must be one of their vehicles (or of the
+// additional files'); SUMO would only tell, 120 s of waiting later, that it never entered the
+// network.
+void check_existing_ego(const Reader& scenario, const Scenario& s) {
+  std::vector<std::string> files = s.routes;
+  files.insert(files.end(), s.additional.begin(), s.additional.end());
+  if (departing_element(files, s.ego.id)) return;
+  const Reader r(scenario.file(), scenario.at("ego"));
+  std::string names;
+  for (const std::string& f : files) names += (names.empty() ? "" : ", ") + f;
+  r.fail(r.at("id"), "ego.id",
+         "`" + s.ego.id + "` is no vehicle, trip or flow of the routes (" + names +
+             "); give the id of one of them, or `route:` or `from:`/`to:` for bevsim to add the ego");
+}
+
 // The ego that bevsim adds must not clash with what the files already give SUMO: an id that a
 // routes file departs too, or a lane index that its first edge does not have. SUMO would refuse
 // either at run time, naming neither the scenario nor the field.
 void check_added_ego(const Reader& scenario, const Scenario& s) {
   const Reader r(scenario.file(), scenario.at("ego"));
-  for (const std::string& routes : s.routes) {
-    if (routes.size() > 3 && routes.compare(routes.size() - 3, 3, ".gz") == 0) continue;
-    const std::string xml = read_file(routes);
-    for (const char* element : {"<vehicle ", "<trip ", "<flow ", "<person ", "<container "})
-      for (std::size_t at = xml.find(element); at != std::string::npos; at = xml.find(element, at + 1))
-        if (tag_attribute(xml, at, "id") == s.ego.id)
-          r.fail(r.has("id") ? r.at("id") : scenario.at("ego"), "ego.id",
-                 "`" + s.ego.id + "` is also a " + std::string(element + 1, std::strlen(element) - 2) + " of " + routes +
-                     "; bevsim adds the ego under this id, so give another one (or drop route:/from:/to: to drive that " +
-                     "vehicle)");
-  }
+  std::vector<std::string> files = s.routes;
+  files.insert(files.end(), s.additional.begin(), s.additional.end());
+  const std::optional<std::string> clash = departing_element(files, s.ego.id);
+  if (clash && clash->find("(compressed, not read)") == std::string::npos)
+    r.fail(r.has("id") ? r.at("id") : scenario.at("ego"), "ego.id",
+           "`" + s.ego.id + "` is also a " + *clash +
+               "; bevsim adds the ego under this id, so give another one (or drop route:/from:/to: to drive that "
+               "vehicle)");
   const bool lane_index = !s.ego.depart_lane.empty() &&
                           s.ego.depart_lane.find_first_not_of("0123456789") == std::string::npos;
   const std::string first_edge = s.ego.route.empty() ? s.ego.from : s.ego.route.front();
@@ -537,11 +568,16 @@ Scenario read_scenario(const std::string& path, const YAML::Node& root) {
     if (owned_sumo_options().count(sumo_option_name(arg)))
       r.fail(r.at("sumo_args"), "sumo_args", "`" + arg + "` is set by bevsim itself, or would keep SUMO from running the scenario");
   check_sumo_outputs(r, s);
+  for (std::size_t i = 0; i < s.routes.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (s.routes[i] == s.routes[j])
+        r.fail(r.at("routes"), "routes", s.routes[i] + " is listed twice; SUMO would depart each of its vehicles twice");
   if (!s.ego.existing) {
     check_ego_edges(r, s.ego, s.network);
     check_added_ego(r, s);
   }
   s.checks = read_checks(r);
+  if (s.ego.existing && !s.routes.empty()) check_existing_ego(r, s);
   try {
     s.validate();
   } catch (const Error& e) {

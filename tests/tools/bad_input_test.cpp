@@ -5,6 +5,7 @@
 // need a run or a log are at the end. Fixtures: tests/tools/fixtures/bad/ (good inputs the cases
 // start from); bad variants are written into each case's scratch folder.
 #include <gtest/gtest.h>
+#include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -1247,6 +1248,26 @@ std::vector<Case> cases() {
        {"--out: the file name is empty"},
        {{"p.json", R"({"initial": {"x": 0, "y": 0, "vx": 1, "vy": 0}, "waypoints": [[1, 0]], "dt": 0.1})"}}},
       {"RegressJunitEmpty", regress + "--baseline {fx}/results.json --junit ''", 2, {"--junit: the file name is empty"}},
+      {"EgoIdInNoRoutesFile",  // SUMO said, 120 s later, that it never entered the network
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:6: ego.id: `nobody` is no vehicle, trip or flow of the routes ("},
+       {{"s.yaml", "name: s\nnetwork: " + kNet + "\nroutes: [" + kTrips + "]\nduration_s: 2\nego:\n  id: nobody\n"}}},
+      {"RoutesListedTwice",  // SUMO's "vehicle 'queue0' already exists" named no file
+       run + "{dir}/s.yaml",
+       2,
+       {"{dir}/s.yaml:3: routes: ", "queue.trips.xml is listed twice"},
+       {{"s.yaml", "name: s\nnetwork: " + kNet + "\nroutes: [" + kTrips + ", " + kTrips +
+                       "]\nduration_s: 2\nego:\n  id: ego\n"}}},
+      {"GuiWithoutADisplay",  // sumo-gui retried for 60 s and died of SIGPIPE
+       run + "--gui {fx}/scenario.yaml",
+       2,
+       {"--gui: no display to show sumo-gui on"},
+       {},
+       [](const std::string&) {
+         ::unsetenv("DISPLAY");
+         ::unsetenv("WAYLAND_DISPLAY");
+       }},
       {"SumoArgsNoInternalLinks",  // libsumo segfaulted placing the ego
        run + "{dir}/s.yaml",
        2,
