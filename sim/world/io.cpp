@@ -307,12 +307,7 @@ void prepare_output_file(const std::string& path, const std::string& what, Outpu
 void check_distinct_files(const std::vector<NamedPath>& paths) {
   namespace fs = std::filesystem;
   std::vector<fs::path> resolved;
-  for (const NamedPath& p : paths) {
-    std::error_code ec;
-    fs::path r = p.path.empty() ? fs::path() : fs::weakly_canonical(fs::absolute(p.path, ec), ec);
-    if (ec) r = fs::absolute(p.path).lexically_normal();
-    resolved.push_back(r);
-  }
+  for (const NamedPath& p : paths) resolved.push_back(p.path.empty() ? fs::path() : fs::path(resolved_path(p.path)));
   for (std::size_t i = 0; i < paths.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (paths[i].path.empty() || paths[j].path.empty() || resolved[i] != resolved[j]) continue;

@@ -388,12 +388,21 @@ int edge_lane_count(const std::string& xml, const std::string& edge) {
   return -1;
 }
 
-// What in `files` (routes or additional files) departs a vehicle of id `id`: "trip of FILE" for a
-// <vehicle> or <trip> of that id, or for the <flow> whose vehicles are `<flow id>.<n>`; nullopt
-// when none does. Compressed files are not read, and count as departing it (SUMO will tell).
+// The files that may depart vehicles: the routes and the additional files.
+std::vector<std::string> vehicle_files(const Scenario& s) {
+  std::vector<std::string> files = s.routes;
+  files.insert(files.end(), s.additional.begin(), s.additional.end());
+  return files;
+}
+
+bool compressed(const std::string& file) { return file.size() > 3 && file.compare(file.size() - 3, 3, ".gz") == 0; }
+
+// What in `files` departs a vehicle of id `id`: "trip of FILE" for a <vehicle> or <trip> of that
+// id, or for the <flow> whose vehicles are `<flow id>.<n>`; nullopt when none does. Compressed
+// files are not read.
 std::optional<std::string> departing_element(const std::vector<std::string>& files, const std::string& id) {
   for (const std::string& file : files) {
-    if (file.size() > 3 && file.compare(file.size() - 3, 3, ".gz") == 0) return file + " (compressed, not read)";
+    if (compressed(file)) continue;
     const std::string xml = read_file(file);
     for (const char* element : {"<vehicle ", "<trip ", "<flow "})
       for (std::size_t at = xml.find(element); at != std::string::npos; at = xml.find(element, at + 1)) {
@@ -411,9 +420,9 @@ std::optional<std::string> departing_element(const std::vector<std::string>& fil
 // additional files'); SUMO would only tell, 120 s of waiting later, that it never entered the
 // network.
 void check_existing_ego(const Reader& scenario, const Scenario& s) {
-  std::vector<std::string> files = s.routes;
-  files.insert(files.end(), s.additional.begin(), s.additional.end());
-  if (departing_element(files, s.ego.id)) return;
+  const std::vector<std::string> files = vehicle_files(s);
+  // A compressed file may hold it: SUMO will tell.
+  if (std::any_of(files.begin(), files.end(), compressed) || departing_element(files, s.ego.id)) return;
   const Reader r(scenario.file(), scenario.at("ego"));
   std::string names;
   for (const std::string& f : files) names += (names.empty() ? "" : ", ") + f;
@@ -427,10 +436,8 @@ void check_existing_ego(const Reader& scenario, const Scenario& s) {
 // either at run time, naming neither the scenario nor the field.
 void check_added_ego(const Reader& scenario, const Scenario& s) {
   const Reader r(scenario.file(), scenario.at("ego"));
-  std::vector<std::string> files = s.routes;
-  files.insert(files.end(), s.additional.begin(), s.additional.end());
-  const std::optional<std::string> clash = departing_element(files, s.ego.id);
-  if (clash && clash->find("(compressed, not read)") == std::string::npos)
+  const std::optional<std::string> clash = departing_element(vehicle_files(s), s.ego.id);
+  if (clash)
     r.fail(r.has("id") ? r.at("id") : scenario.at("ego"), "ego.id",
            "`" + s.ego.id + "` is also a " + *clash +
                "; bevsim adds the ego under this id, so give another one (or drop route:/from:/to: to drive that "
@@ -438,9 +445,7 @@ void check_added_ego(const Reader& scenario, const Scenario& s) {
   const bool lane_index = !s.ego.depart_lane.empty() &&
                           s.ego.depart_lane.find_first_not_of("0123456789") == std::string::npos;
   const std::string first_edge = s.ego.route.empty() ? s.ego.from : s.ego.route.front();
-  if (!lane_index || first_edge.empty() || s.network.size() < 3 ||
-      s.network.compare(s.network.size() - 3, 3, ".gz") == 0)
-    return;
+  if (!lane_index || first_edge.empty() || compressed(s.network)) return;
   const int lanes = edge_lane_count(read_file(s.network), first_edge);
   if (lanes > 0 && std::stoi(s.ego.depart_lane) >= lanes)
     r.fail(r.at("depart_lane"), "ego.depart_lane",
@@ -712,8 +717,7 @@ void check_sumo_values_spare(const Scenario& s, const std::vector<NamedPath>& fi
 }
 
 std::vector<std::string> network_edge_ids(const std::string& network_path) {
-  if (network_path.size() > 3 && network_path.compare(network_path.size() - 3, 3, ".gz") == 0)
-    return {};
+  if (compressed(network_path)) return {};
   const std::string xml = read_file(network_path);
   std::vector<std::string> ids;
   // A scan of the `<edge ...>` tags is enough: SUMO writes them with double-quoted attributes,
@@ -722,16 +726,8 @@ std::vector<std::string> network_edge_ids(const std::string& network_path) {
        at = xml.find("<edge", at + 5)) {
     const char after = at + 5 < xml.size() ? xml[at + 5] : '>';
     if (after != ' ' && after != '\t' && after != '\n' && after != '\r') continue;  // <edges>, ...
-    const std::size_t end = xml.find('>', at);
-    if (end == std::string::npos) break;
-    const std::string tag = xml.substr(at, end - at);
-    const std::size_t id_at = tag.find(" id=\"");
-    if (id_at == std::string::npos) continue;
-    const std::size_t id_end = tag.find('"', id_at + 5);
-    if (id_end == std::string::npos) continue;
-    const std::string id = tag.substr(id_at + 5, id_end - id_at - 5);
-    if (!id.empty() && id[0] != ':' && tag.find("function=\"internal\"") == std::string::npos)
-      ids.push_back(id);
+    const std::string id = tag_attribute(xml, at, "id");
+    if (!id.empty() && id[0] != ':' && tag_attribute(xml, at, "function") != "internal") ids.push_back(id);
   }
   if (ids.empty()) throw Error(network_path + ": not a SUMO network (no <edge> element)");
   std::sort(ids.begin(), ids.end());
